@@ -1,0 +1,9 @@
+"""dobjax: a differentiable closed-loop quadrotor simulator (DOB + command-filtered backstepping)."""
+
+from dobjax import scenarios
+from dobjax.params import Config, Gains, Params, paper_gains
+from dobjax.sim import Trajectory, rollout, simulate, simulate_batch
+
+__version__ = "0.1.0"
+__all__ = ["Config", "Gains", "Params", "Trajectory", "paper_gains", "rollout", "scenarios",
+           "simulate", "simulate_batch"]

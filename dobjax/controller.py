@@ -1,0 +1,107 @@
+"""Disturbance-observer-based command-filtered backstepping controller, eqs (32–80).
+
+`control` returns the commanded inputs U = [U1, U2, U3, U4] and the time derivative of the
+controller's own state (six command filters, seven compensators, the DOB). Corrections of
+DESIGN.md §3 are applied: eqs (45) and (63) use the filter *rates* v̂̇1 and v̂̇3.
+
+The baseline of ref. [32] (DESIGN.md §5) is the same law with no discontinuous terms and no
+reference prefilters H1, H5: the set-point enters directly with zero derivative.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax.numpy as jnp
+
+from dobjax import model, observer
+from dobjax.filters import Filter, at_rest, filter_rate
+from dobjax.params import Config, Gains, Params
+
+
+class CtrlState(NamedTuple):
+    H: Filter  # y, dy (6, 2): command filters H1..H6 (eqs 34, 41, 52, 59, 68, 74)
+    w: jnp.ndarray  # (7, 2) compensators w11, w12, w13, w21, w22, w31, w51
+    z: jnp.ndarray  # (6,) DOB state, eq (27)
+
+
+def discontinuity(kind: str, eps):
+    """sgn (as printed), sat(z/ε) (the paper's simulations) or tanh(z/ε) (smooth, for tuning)."""
+    if kind == "sgn":
+        return jnp.sign
+    if kind == "sat":
+        return lambda z: jnp.clip(z / eps, -1.0, 1.0)
+    return lambda z: jnp.tanh(z / eps)
+
+
+def solve2(A, b):
+    """A⁻¹ b for a 2×2 matrix, by Cramer's rule."""
+    det = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
+    return jnp.stack([A[1, 1] * b[0] - A[0, 1] * b[1], A[0, 0] * b[1] - A[1, 0] * b[0]]) / det
+
+
+def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
+    """H1, H5 at rest at the initial outputs; everything else 0; d̂(0) = 0 (DESIGN.md §4)."""
+    zero = jnp.zeros(2, dtype=X0.dtype)
+    H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
+         at_rest(zero)]
+    H = Filter(jnp.stack([h.y for h in H]), jnp.stack([h.dy for h in H]))
+    return CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), observer.initial_state(X0, gains.Ld, params))
+
+
+def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
+    """Control law and controller dynamics. Returns (U (4,), CtrlState rate, d̂ (6,))."""
+    k1, k2, k3, k4, k5, k6 = (gains.k[i] for i in range(6))
+    baseline = cfg.controller == "baseline"
+    sgn = discontinuity(cfg.disc, gains.eps)
+    l2, l4, l6 = (0.0, 0.0, 0.0) if baseline else (gains.l[0], gains.l[1], gains.l[2])
+    t = model.terms(X, params)
+    h = model.h_diag(params)
+    dhat = observer.estimate(cs.z, X, gains.Ld, params)
+    y, dy = cs.H.y, cs.H.dy
+    w11, w12, w13, w21, w22, w31, w51 = (cs.w[i] for i in range(7))
+    x1, x2, x3, x4, x5, x6 = (X[i] for i in (model.X1, model.X2, model.X3, model.X4, model.X5,
+                                             model.X6))
+    if baseline:
+        x1d, dx1d, x5d, dx5d = params.x1d, 0.0, params.x5d, 0.0
+    else:
+        x1d, dx1d, x5d, dx5d = y[0], dy[0], y[4], dy[4]
+
+    # Altitude and heading, eqs (67–78).
+    z51 = x5d - x5
+    v5 = (dx5d - t["f5"] + k5 * z51) / t["g5"]  # (71)
+    z61 = y[5] - x6  # (73)
+    z52 = z51 - w51
+    u2 = (dy[5] + t["g5"] * z52 - t["f6"] - h[4:6] * dhat[4:6] + k6 * z61
+          + l6 * sgn(z61)) / t["g6"]  # (78)
+    dw51 = -k5 * w51 + t["g5"] * (v5 - y[5])
+    g2 = u2[0] * t["g2u"]  # the commanded thrust, as the model of eq (39) is written
+
+    # Horizontal position, eqs (33–63).
+    z11 = x1d - x1  # (33)
+    v1 = dx1d + k1 * z11  # (37)
+    z21 = y[1] - x2  # (40)
+    z12 = z11 - w11
+    v2 = solve2(g2, dy[1] + z12 + k2 * z21 + l2 * sgn(z21) - h[0:2] * dhat[0:2])  # (45)
+    dw11 = -k1 * w11 + v1 - y[1]
+    z31 = y[2] - t["w"]  # (51)
+    z22 = z21 - w21
+    A = t["dw"] @ t["g3"]  # ∂w/∂x3 · g3
+    v3 = solve2(A, dy[2] + g2.T @ z22 - t["dw"] @ t["f3"] + k3 * z31)  # (56)
+    dw12 = -k1 * w12 + w21
+    dw21 = -k2 * w21 - w12 + g2 @ (v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
+    z41 = y[3] - x4  # (58)
+    z32 = z31 - w31
+    z23 = z22 - w22
+    u1 = (dy[3] + A.T @ z32 - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
+          + l4 * sgn(z41)) / t["g4"]  # (63)
+    dw13 = -k1 * w13 + w22
+    dw22 = -k2 * w22 + g2 @ w31 - w13 - l2 * sgn(z22) + l2 * sgn(z23)
+    dw31 = -k3 * w31 + A @ (v3 - y[3]) - g2.T @ w22
+
+    U = jnp.stack([u2[0], u1[0], u1[1], u2[1]])
+    filter_in = jnp.stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)
+    dH = filter_rate(cs.H, filter_in, gains.a)
+    dw = jnp.stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
+    dz = observer.rate(cs.z, X, U, gains.Ld, params)
+    return U, CtrlState(dH, dw, dz), dhat

@@ -1,0 +1,109 @@
+"""The quadrotor: the plant from physics (eqs 1–10) and the controller's model f, g, h (eqs 24–26).
+
+State ordering is the paper's (eq 21): X = [x, y, ẋ, ẏ, φ, θ, p, q, z, ψ, ż, r] = (x1, …, x6).
+The two are written independently so a test can check that f(X, U) + B_d d reproduces the plant.
+"""
+
+from __future__ import annotations
+
+import jax.numpy as jnp
+
+from dobjax.params import Params
+
+# Index sets of the paper ordering.
+X1, X2, X3, X4, X5, X6 = (slice(i, i + 2) for i in range(0, 12, 2))
+POS = jnp.array([0, 1, 8])  # x, y, z
+VEL = jnp.array([2, 3, 10])  # ẋ, ẏ, ż
+ANG = jnp.array([4, 5, 9])  # φ, θ, ψ
+RATE = jnp.array([6, 7, 11])  # p, q, r
+DOB_ROWS = jnp.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
+
+
+def rotation(phi, theta, psi):
+    """Body-to-inertial rotation, eq (1) with R(3,1) = −sθ (ZYX; DESIGN.md §3.4)."""
+    cf, sf, ct, st, cp, sp = (jnp.cos(phi), jnp.sin(phi), jnp.cos(theta), jnp.sin(theta),
+                              jnp.cos(psi), jnp.sin(psi))
+    return jnp.array([
+        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+        [-st, sf * ct, cf * ct],
+    ])
+
+
+def plant(X, U, force, params: Params):
+    """Rigid-body vector field from physics, eqs (2–10).
+
+    X (12,) paper ordering; U (4,) the inputs acting on the body [U1 N, U2..U4 N m];
+    force (3,) external inertial force (drag, eq 15) [N]. Returns Ẋ (12,).
+    """
+    phi, theta, psi = X[ANG]
+    p, q, r = X[RATE]
+    R = rotation(phi, theta, psi)
+    acc = (U[0] * R[:, 2] + force) / params.m - jnp.array([0.0, 0.0, params.g])  # eqs 4–5
+    tt, cf, sf, ct = jnp.tan(theta), jnp.cos(phi), jnp.sin(phi), jnp.cos(theta)
+    euler_rates = jnp.array([  # eq 7
+        p + sf * tt * q + cf * tt * r,
+        cf * q - sf * r,
+        (sf * q + cf * r) / ct,
+    ])
+    omega = jnp.array([p, q, r])
+    domega = (-jnp.cross(omega, params.I * omega) + U[1:]) / params.I  # eqs 8–10
+    Xdot = jnp.zeros(12, dtype=X.dtype)
+    Xdot = Xdot.at[POS].set(X[VEL]).at[VEL].set(acc)
+    return Xdot.at[ANG].set(euler_rates).at[RATE].set(domega)
+
+
+def terms(X, params: Params):
+    """The blocks of eq (26) that depend on the state only, g6(1,1) = cφ cθ / m (DESIGN.md §3.1).
+
+    g2 = U1 · `g2u`, since g2 is the only block that depends on an input.
+    """
+    phi, theta, psi = X[4], X[5], X[9]
+    p, q, r = X[6], X[7], X[11]
+    m, (Ix, Iy, Iz) = params.m, (params.I[0], params.I[1], params.I[2])
+    sf, cf, st, ct, tt = jnp.sin(phi), jnp.cos(phi), jnp.sin(theta), jnp.cos(theta), jnp.tan(theta)
+    sp, cp = jnp.sin(psi), jnp.cos(psi)
+    return dict(
+        g2u=jnp.array([[sp, cp], [-cp, sp]]) / m,
+        w=jnp.array([sf, cf * st]),
+        dw=jnp.array([[cf, 0.0], [-sf * st, cf * ct]]),  # ∂w/∂x3
+        f3=jnp.array([cf * tt * r, -sf * r]),
+        g3=jnp.array([[1.0, sf * tt], [0.0, cf]]),
+        f4=jnp.array([(Iy - Iz) / Ix * q * r, (Iz - Ix) / Iy * p * r]),
+        g4=jnp.array([1.0 / Ix, 1.0 / Iy]),  # diagonal
+        f5=jnp.array([0.0, sf / ct * q]),
+        g5=jnp.array([1.0, cf / ct]),  # diagonal
+        f6=jnp.array([-params.g, (Ix - Iy) / Iz * p * q]),
+        g6=jnp.array([cf * ct / m, 1.0 / Iz]),  # diagonal
+    )
+
+
+def h_diag(params: Params):
+    """Diagonals of h2, h4, h6 stacked: the non-zero entries of B_d, eq (25–26). (6,)"""
+    one = jnp.ones(())
+    return jnp.stack([one / params.m, one / params.m, one / params.I[0], one / params.I[1],
+                      one / params.m, one / params.I[2]])
+
+
+def f(X, U, params: Params):
+    """The controller's model f(x, u) of eq (24–25); U = [U1, U2, U3, U4]."""
+    t = terms(X, params)
+    x2, x4, x6 = X[2:4], X[6:8], X[10:12]
+    return jnp.concatenate([
+        x2,
+        U[0] * (t["g2u"] @ t["w"]),
+        t["f3"] + t["g3"] @ x4,
+        t["f4"] + t["g4"] * U[1:3],
+        t["f5"] + t["g5"] * x6,
+        t["f6"] + t["g6"] * jnp.stack([U[0], U[3]]),
+    ])
+
+
+def Bd_pinv(v, params: Params):
+    """B_d⁺ v for v (12,): B_d has diagonal blocks h2, h4, h6, so B_d⁺ picks rows and divides. (6,)"""
+    return v[DOB_ROWS] / h_diag(params)
+
+
+def Bd(d, params: Params):
+    """B_d d for d (6,) = [dx, dy, dp, dq, dz, dr]. (12,)"""
+    return jnp.zeros(12, dtype=d.dtype).at[DOB_ROWS].set(h_diag(params) * d)

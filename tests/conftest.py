@@ -1,0 +1,6 @@
+"""x64 for every test (references are float64) and loud shape bugs (DESIGN.md, STYLE.md §9)."""
+
+import jax
+
+jax.config.update("jax_enable_x64", True)
+jax.config.update("jax_numpy_rank_promotion", "raise")
