@@ -1,0 +1,1 @@
+"""Gain tuning, bound conditions, Monte-Carlo sweeps and gains files for dobjax."""

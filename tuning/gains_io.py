@@ -1,0 +1,96 @@
+"""Gains YAML: `save_gains` / `load_gains`, validated field by field (DESIGN.md §7).
+
+File layout:
+    k: [6 floats]      # backstepping gains k1..k6
+    l: [3 floats]      # l2, l4, l6
+    Ld: [6 floats]     # DOB gains (diagonal of L_d) [1/s]
+    a: [[a_i0, a_i1] x 6]   # command filters H1..H6
+    eps: float         # sat / tanh width
+    provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
+Floats are written with `repr`, so a round trip is exact.
+"""
+
+from __future__ import annotations
+
+import datetime
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from dobjax.params import GAIN_SHAPES, Gains, check_gains, paper_gains
+from tuning.io import write_atomic
+
+KEYS = tuple(GAIN_SHAPES) + ("provenance",)
+
+
+class GainsError(ValueError):
+    """A malformed gains file; the message is one line naming the file and the field."""
+
+
+def _plain(x):
+    """Arrays and numpy scalars → nested lists of Python floats (YAML-safe)."""
+    if isinstance(x, dict):
+        return {str(k): _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, (np.ndarray, np.generic)) or hasattr(x, "__array__"):
+        arr = np.asarray(x)
+        return arr.tolist() if arr.ndim else arr.item()
+    return x
+
+
+def gains_dict(gains: Gains) -> dict:
+    return {name: _plain(np.asarray(getattr(gains, name), dtype=float)) for name in GAIN_SHAPES}
+
+
+def save_gains(path, gains: Gains, provenance: dict | None = None) -> None:
+    """Write gains (and a provenance block) to YAML, atomically."""
+    from dobjax import __version__
+
+    check_gains(gains)
+    prov = {"date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+            "version": __version__}
+    prov.update(provenance or {})
+    doc = gains_dict(gains) | {"provenance": _plain(prov)}
+    write_atomic(path, yaml.safe_dump(doc, sort_keys=False, default_flow_style=None, width=100))
+
+
+def load_gains(path) -> Gains:
+    """Read and validate a gains YAML file; raise GainsError (one line) naming the field."""
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise GainsError(f"{path}: cannot read ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        where = getattr(exc, "problem_mark", None)
+        line = f" at line {where.line + 1}" if where is not None else ""
+        raise GainsError(f"{path}: not valid YAML{line}") from None
+    if not isinstance(doc, dict):
+        raise GainsError(f"{path}: expected a mapping of gains, got {type(doc).__name__}")
+    unknown = sorted(set(doc) - set(KEYS))
+    if unknown:
+        raise GainsError(f"{path}: unknown key {unknown[0]!r} (allowed: {', '.join(KEYS)})")
+    fields = {}
+    for name, shape in GAIN_SHAPES.items():
+        if name not in doc:
+            raise GainsError(f"{path}: missing key {name!r}")
+        try:
+            arr = np.asarray(doc[name], dtype=float)
+        except (TypeError, ValueError):
+            raise GainsError(f"{path}: field {name!r} must be numbers of shape {shape}") from None
+        fields[name] = arr if shape else float(arr) if arr.shape == () else arr
+    gains = Gains(**fields)
+    try:
+        check_gains(gains, where=str(path))
+    except ValueError as exc:
+        raise GainsError(str(exc)) from None
+    return gains
+
+
+def resolve_gains(spec: str, default: Gains | None = None) -> Gains:
+    """'paper' → Table 4 (or the scenario's own `default`); anything else is a gains file path."""
+    if spec == "paper":
+        return default if default is not None else paper_gains()
+    return load_gains(spec)
