@@ -1,12 +1,13 @@
 """The closed loop: one vector field, fixed-step RK4, nested `lax.scan` over time, vmap over seeds.
 
-The outer scan runs over logged samples (every `cfg.log_every` steps) and its body is wrapped in
-`jax.checkpoint`, so reverse-mode memory grows with the number of samples, not of steps.
+Time runs as nested scans (segments → logged blocks → steps) under `jax.checkpoint`; `fold` lets a
+caller reduce the logged samples on the fly (the tuner's cost) so nothing of length T is stored.
 Dryden noise and the failure switch are held constant within a step (DESIGN.md §4).
 """
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import jax
@@ -93,8 +94,19 @@ def _where(c, a, b):
     return jax.tree.map(lambda x, y: jnp.where(c, x, y), a, b)
 
 
-def rollout(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
-    """One flight, traceable (no validation, no jit): the body of `simulate` and of the tuner."""
+def _segment_length(n: int) -> int:
+    """The largest divisor of n not above √n: blocks per checkpointed segment."""
+    return max(d for d in range(1, math.isqrt(n) + 1) if n % d == 0)
+
+
+def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0):
+    """Fly one flight, calling `acc, y = update(acc, sample)` at every logged sample.
+
+    A sample is a dict (t, X, U, U_applied, d, dhat, wind) taken every `cfg.log_every` steps,
+    t = 0 included. Time is two nested `lax.scan`s (segments of blocks of steps), each body under
+    `jax.checkpoint`: reverse-mode memory grows like √T when `update` returns no y.
+    Returns (acc, ys stacked over samples, diverged).
+    """
     dt = cfg.dt
     s0 = initial_state(cfg, params, gains)
 
@@ -102,8 +114,7 @@ def rollout(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
         return wind.noise(key, k, cfg.noise_every) if cfg.dryden else jnp.zeros(3)
 
     def field(k):
-        t_step = k * dt
-        return lambda t, s: vector_field(t, s, noise(k), t_step, cfg, params, gains)[0]
+        return lambda t, s: vector_field(t, s, noise(k), k * dt, cfg, params, gains)[0]
 
     def step(carry, _):
         s, k, alive = carry
@@ -112,20 +123,35 @@ def rollout(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
         ok = alive & _healthy(s_new)
         return (_where(ok, s_new, s), k + 1, ok), None
 
-    def log(s, k):
+    def sample(s, k):
         _, out = vector_field(k * dt, s, noise(k), k * dt, cfg, params, gains)
         return dict(t=k * dt, X=s.X, **out)
 
     @jax.checkpoint
     def block(carry, _):
-        carry, _ = jax.lax.scan(step, carry, None, length=cfg.log_every)
-        return carry, log(carry[0], carry[1])
+        flight, acc = carry
+        flight, _ = jax.lax.scan(step, flight, None, length=cfg.log_every)
+        acc, y = update(acc, sample(flight[0], flight[1]))
+        return (flight, acc), y
 
-    carry0 = (s0, jnp.asarray(0), jnp.asarray(True))
-    (_, _, alive), logs = jax.lax.scan(block, carry0, None, length=cfg.n_log - 1)
-    first = log(s0, jnp.asarray(0))
-    logs = jax.tree.map(lambda a, b: jnp.concatenate([a[None], b]), first, logs)
-    return Trajectory(diverged=~alive, **logs)
+    @jax.checkpoint
+    def segment(carry, _):
+        return jax.lax.scan(block, carry, None, length=seg)
+
+    n_blocks = cfg.n_log - 1
+    seg = _segment_length(n_blocks)
+    acc, y0 = update(acc0, sample(s0, jnp.asarray(0)))
+    flight0 = (s0, jnp.asarray(0), jnp.asarray(True))
+    ((_, _, alive), acc), ys = jax.lax.scan(segment, (flight0, acc), None, length=n_blocks // seg)
+    ys = jax.tree.map(lambda a, b: jnp.concatenate([a[None], b.reshape((-1,) + b.shape[2:])]),
+                      y0, ys)
+    return acc, ys, ~alive
+
+
+def rollout(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
+    """One flight, traceable (no validation, no jit): the body of `simulate`."""
+    _, logs, diverged = fold(cfg, params, gains, key, lambda acc, smp: (acc, smp), ())
+    return Trajectory(diverged=diverged, **logs)
 
 
 _rollout = jax.jit(rollout, static_argnums=0)
