@@ -1,0 +1,255 @@
+"""Gradient tuning of the controller gains: `python -m tuning.optimize --help`.
+
+Decision variables (DESIGN.md §6): log k (6), log l (3), log L_d (6), log ε, and with
+`--tune-filters` log a (6, 2): positive by construction. The loss is `tuning.cost.loss` over the
+training seeds with the smooth tanh(z/ε) law; the bound conditions (49, 65, 80) enter as a penalty.
+Held-out seeds (disjoint from the training ones) judge the result against the paper's gains.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+import time
+from pathlib import Path
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import optax
+
+from dobjax import scenarios
+from dobjax.params import Gains, validate
+from tuning import cost
+from tuning.gains_io import resolve_gains, save_gains
+from tuning.io import cli_errors, write_atomic
+
+OPTIMIZERS = {"adam": optax.adam, "adamw": optax.adamw, "sgd": optax.sgd, "lion": optax.lion}
+TUNED = ("k", "l", "Ld", "eps")
+
+
+# ----------------------------------------------------------------------------- parametrisation
+def to_theta(gains: Gains, tune_filters: bool) -> dict:
+    """Gains → unconstrained decision variables (logs of the positive gains)."""
+    names = TUNED + (("a",) if tune_filters else ())
+    return {n: jnp.log(jnp.asarray(getattr(gains, n), dtype=float)) for n in names}
+
+
+def to_gains(theta: dict, base: Gains) -> Gains:
+    """Decision variables → Gains; what is not tuned comes from `base`."""
+    return base._replace(**{n: jnp.exp(v) for n, v in theta.items()})
+
+
+def seed_keys(base_seed: int, start: int, count: int):
+    """Keys fold_in(PRNGKey(base_seed), i) for i in [start, start + count): disjoint index ranges."""
+    base = jax.random.PRNGKey(base_seed)
+    return jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(start, start + count))
+
+
+def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
+    """θ ↦ (loss, aux), ∇θ loss by reverse mode (checkpointed) or forward mode (jacfwd)."""
+
+    def f(theta, keys):
+        return cost.loss(cfg, cc, params, to_gains(theta, base), keys)
+
+    if mode == "reverse":
+        return jax.jit(jax.value_and_grad(f, has_aux=True))
+
+    def with_value(theta, keys):
+        val, aux = f(theta, keys)
+        return val, (val, aux)
+
+    jac = jax.jacfwd(with_value, has_aux=True)
+
+    @jax.jit
+    def fwd(theta, keys):
+        g, (val, aux) = jac(theta, keys)
+        return (val, aux), g
+
+    return fwd
+
+
+# ----------------------------------------------------------------------------- checkpoints
+def save_checkpoint(path: Path, step, theta, opt_state, history, run_id: dict) -> None:
+    leaves = jax.tree.leaves((theta, opt_state))
+    arrays = {f"leaf{i}": np.asarray(x) for i, x in enumerate(leaves)}
+    meta = json.dumps(dict(step=step, history=history, run=run_id))
+    import io
+
+    buf = io.BytesIO()
+    np.savez(buf, meta=np.array(meta), **arrays)
+    write_atomic(path, buf.getvalue())
+
+
+def load_checkpoint(path: Path, theta, opt_state, run_id: dict):
+    with np.load(path) as z:
+        meta = json.loads(str(z["meta"]))
+        leaves = [z[f"leaf{i}"] for i in range(len(z.files) - 1)]
+    if meta["run"] != run_id:
+        diff = sorted(k for k in run_id if meta["run"].get(k) != run_id[k])
+        raise ValueError(f"{path}: checkpoint is from a different run (differs in {', '.join(diff)})")
+    treedef = jax.tree.structure((theta, opt_state))
+    if treedef.num_leaves != len(leaves):
+        raise ValueError(f"{path}: checkpoint does not match this optimizer state")
+    theta, opt_state = jax.tree.unflatten(treedef, [jnp.asarray(x) for x in leaves])
+    return meta["step"], theta, opt_state, meta["history"]
+
+
+# ----------------------------------------------------------------------------- reporting
+def summarize(ev: dict) -> dict:
+    rms = np.asarray(ev["rms"])
+    return dict(
+        rms_mean=float(rms.mean()), rms_p95=float(np.percentile(rms, 95)),
+        rms_late_mean=float(np.asarray(ev["rms_late"]).mean()),
+        rms_late_p95=float(np.percentile(np.asarray(ev["rms_late"]), 95)),
+        e_max=[float(x) for x in np.asarray(ev["e_max"])],
+        margins=[float(x) for x in np.asarray(ev["margins"])],
+        n_diverged=int(np.asarray(ev["diverged"]).sum()),
+        cost=float(np.asarray(ev["J"]).mean()),
+    )
+
+
+def _fmt(v):
+    return "[" + ", ".join(f"{x:.4g}" for x in np.ravel(v)) + "]"
+
+
+def report_table(paper: Gains, tuned: Gains, ev_p: dict, ev_t: dict) -> str:
+    rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n))) for n in ("k", "l", "Ld", "eps", "a")]
+    rows += [
+        ("held-out RMS mean [m]", f"{ev_p['rms_mean']:.4f}", f"{ev_t['rms_mean']:.4f}"),
+        ("held-out RMS p95 [m]", f"{ev_p['rms_p95']:.4f}", f"{ev_t['rms_p95']:.4f}"),
+        (f"RMS t>={cost.T_LATE:g}s mean [m]", f"{ev_p['rms_late_mean']:.4f}",
+         f"{ev_t['rms_late_mean']:.4f}"),
+        (f"RMS t>={cost.T_LATE:g}s p95 [m]", f"{ev_p['rms_late_p95']:.4f}",
+         f"{ev_t['rms_late_p95']:.4f}"),
+        ("max |d-dhat| [N, N m]", _fmt(ev_p["e_max"]), _fmt(ev_t["e_max"])),
+        ("margins l2, l4, l6", _fmt(ev_p["margins"]), _fmt(ev_t["margins"])),
+        ("diverged", str(ev_p["n_diverged"]), str(ev_t["n_diverged"])),
+        ("held-out cost", f"{ev_p['cost']:.5g}", f"{ev_t['cost']:.5g}"),
+    ]
+    w0 = max(len(r[0]) for r in rows)
+    w1 = max(len(r[1]) for r in rows)
+    lines = [f"{'':{w0}}  {'paper':{w1}}  tuned", "-" * (w0 + w1 + 40)]
+    lines += [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows]
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------- CLI
+def parse_args(argv=None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m tuning.optimize", description=__doc__,
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--scenario", default="scenario1", help="scenario1 or scenario2")
+    p.add_argument("--init", default="paper", help="starting gains: 'paper' or a gains YAML file")
+    p.add_argument("--seeds", type=int, default=8, help="training Dryden seeds")
+    p.add_argument("--holdout", type=int, default=32, help="held-out seeds (disjoint from training)")
+    p.add_argument("--seed", type=int, default=0, help="base seed: flight i uses fold_in(seed, i)")
+    p.add_argument("--horizon", type=float, default=35.0, help="flight length [s]")
+    p.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
+    p.add_argument("--steps", type=int, default=30, help="optimizer steps")
+    p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
+    p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax optimizer")
+    p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
+    p.add_argument("--objective", default="mean", choices=("mean", "cvar"),
+                   help="mean over seeds, or CVaR of the worst --alpha fraction")
+    p.add_argument("--alpha", type=float, default=0.25, help="CVaR tail fraction")
+    p.add_argument("--w-u", type=float, default=1e-3, help="control-effort weight")
+    p.add_argument("--w-psi", type=float, default=1.0, help="heading-error weight [m²/rad²]")
+    p.add_argument("--w-bound", type=float, default=10.0, help="bound-condition penalty weight")
+    p.add_argument("--safety", type=float, default=0.1, help="required relative bound margin δ")
+    p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
+    p.add_argument("--mode", default="reverse", choices=("reverse", "forward"),
+                   help="gradient: reverse mode (checkpointed) or forward mode (jacfwd)")
+    p.add_argument("--out", default="tuned_gains.yaml", help="output gains YAML")
+    p.add_argument("--checkpoint-every", type=int, default=5, help="checkpoint every N steps")
+    p.add_argument("--resume", action="store_true", help="resume from OUT.ckpt.npz")
+    p.add_argument("--history", default=None, help="write the cost history JSON here")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    args = p.parse_args(argv)
+    for name in ("seeds", "holdout", "steps", "checkpoint_every"):
+        if getattr(args, name) < 1:
+            raise ValueError(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
+    for name in ("lr", "clip", "alpha", "dt", "horizon"):
+        if not getattr(args, name) > 0:
+            raise ValueError(f"--{name} must be positive, got {getattr(args, name)}")
+    return args
+
+
+def run_id(args) -> dict:
+    """What a checkpoint must agree on to be resumed."""
+    keep = ("scenario", "init", "seeds", "seed", "horizon", "dt", "lr", "optimizer", "clip",
+            "objective", "alpha", "w_u", "w_psi", "w_bound", "safety", "tune_filters", "mode")
+    return {k: getattr(args, k) for k in keep}
+
+
+def main(argv=None) -> dict:
+    args = parse_args(argv)
+    cfg, params, default = scenarios.get(args.scenario, horizon=args.horizon, dt=args.dt,
+                                         disc="tanh")
+    base = resolve_gains(args.init, default)
+    validate(cfg, params, base)
+    cc = cost.CostConfig(w_psi=args.w_psi, w_u=args.w_u, objective=args.objective,
+                         alpha=args.alpha, w_bound=args.w_bound, safety=args.safety)
+    train = seed_keys(args.seed, 0, args.seeds)
+    held = seed_keys(args.seed, args.seeds, args.holdout)
+    out = Path(args.out)
+    ckpt = out.with_name(out.name + ".ckpt.npz")
+
+    theta = to_theta(base, args.tune_filters)
+    opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
+    opt_state = opt.init(theta)
+    step0, history = 0, []
+    if args.resume:
+        if not ckpt.exists():
+            raise ValueError(f"--resume: no checkpoint {ckpt}")
+        step0, theta, opt_state, history = load_checkpoint(ckpt, theta, opt_state, run_id(args))
+    vg = make_value_and_grad(cfg, cc, params, base, args.mode)
+    update = jax.jit(opt.update)
+
+    from tqdm import tqdm
+
+    bar = tqdm(range(step0, args.steps), initial=step0, total=args.steps, desc="tuning",
+               disable=args.no_progress, file=sys.stderr)
+    t0 = time.perf_counter()
+    for step in bar:
+        (val, aux), grad = vg(theta, train)
+        finite = all(bool(jnp.all(jnp.isfinite(g))) for g in jax.tree.leaves(grad))
+        if not finite:  # never step on a NaN: count it and skip the update
+            grad = jax.tree.map(jnp.zeros_like, grad)
+        history.append(dict(step=step, loss=float(val), objective=float(aux["objective"]),
+                            penalty=float(aux["penalty"]),
+                            rel_margin=[float(x) for x in aux["rel_margin"]],
+                            n_diverged=int(aux["n_diverged"]), finite_grad=finite,
+                            theta={k: np.asarray(v).tolist() for k, v in theta.items()}))
+        bar.set_postfix(cost=f"{float(aux['objective']):.4g}", pen=f"{float(aux['penalty']):.2g}",
+                        margin=_fmt(aux["rel_margin"]))
+        updates, opt_state = update(grad, opt_state, theta)
+        theta = optax.apply_updates(theta, updates)
+        if (step + 1) % args.checkpoint_every == 0 or step + 1 == args.steps:
+            save_checkpoint(ckpt, step + 1, theta, opt_state, history, run_id(args))
+    wall = time.perf_counter() - t0
+
+    tuned = jax.tree.map(np.asarray, to_gains(theta, base))
+    evaluate = jax.jit(cost.evaluate, static_argnums=(0, 1))
+    ev_paper = summarize(evaluate(cfg, cc, params, base, held))
+    ev_tuned = summarize(evaluate(cfg, cc, params, tuned, held))
+    print(report_table(base, tuned, ev_paper, ev_tuned))
+    provenance = dict(
+        scenario=args.scenario, init=args.init, horizon=args.horizon, dt=args.dt,
+        disc="tanh", train_seeds=[args.seed, 0, args.seeds],
+        holdout_seeds=[args.seed, args.seeds, args.seeds + args.holdout],
+        steps=args.steps, optimizer=args.optimizer, lr=args.lr, objective=args.objective,
+        cost=dataclasses.asdict(cc) | {"u_scale": list(cc.u_scale)},
+        cost_before=ev_paper["cost"], cost_after=ev_tuned["cost"],
+        heldout_paper=ev_paper, heldout_tuned=ev_tuned, wall_s=round(wall, 1),
+    )
+    save_gains(out, tuned, provenance)
+    if args.history:
+        write_atomic(args.history, json.dumps(history, indent=1))
+    print(f"wrote {out}", file=sys.stderr)
+    return dict(gains=tuned, history=history, paper=ev_paper, tuned=ev_tuned)
+
+
+if __name__ == "__main__":
+    cli_errors(main)
