@@ -113,7 +113,13 @@ def validate(cfg: Config, params: Params, gains: Gains) -> None:
     if cfg.controller not in CONTROLLERS:
         raise ValueError(f"cfg.controller must be one of {CONTROLLERS}, got {cfg.controller!r}")
     for name, value in params._asdict().items():
-        arr = np.asarray(value, dtype=float)
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"params.{name} must be numeric, got {value!r}") from None
+        shape = np.shape(Params._field_defaults[name])
+        if arr.shape != shape:
+            raise ValueError(f"params.{name} must have shape {shape}, got {arr.shape}")
         if not np.all(np.isfinite(arr)):
             raise ValueError(f"params.{name} must be finite, got {arr.tolist()}")
     for name in ("m", "g", "I", "la", "b", "kd", "V_min", "lag_pole", "z0"):

@@ -16,6 +16,15 @@ from dobjax.params import Config, Gains, Params, paper_gains
 _CFG = {f.name for f in dataclasses.fields(Config)}
 
 
+def _floats(value):
+    """A number or a nested sequence of numbers as float / float array; the rest as given."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return value  # left for `params.validate` to name
+    return float(arr) if arr.ndim == 0 else arr
+
+
 def _override(cfg: Config, params: Params, gains: Gains, overrides: dict):
     """Route each keyword to the Config, Params or Gains field of that name."""
     c, p, g = {}, {}, {}
@@ -23,9 +32,9 @@ def _override(cfg: Config, params: Params, gains: Gains, overrides: dict):
         if name in _CFG:
             c[name] = value
         elif name in Params._fields:
-            p[name] = value
+            p[name] = _floats(value)
         elif name in Gains._fields:
-            g[name] = np.asarray(value, dtype=float) if name != "eps" else float(value)
+            g[name] = _floats(value)
         else:
             raise ValueError(f"unknown scenario override {name!r}")
     return dataclasses.replace(cfg, **c), params._replace(**p), gains._replace(**g)

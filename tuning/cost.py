@@ -78,9 +78,10 @@ def _update(cc: CostConfig, params: Params, tau):
         v = (e * model.h_diag(params)).reshape(3, 2)
         top = jnp.where(counted, jnp.maximum(acc.lse_top, v.max(axis=1)), acc.lse_top)
         top = jax.lax.stop_gradient(top)  # the pivot: log-sum-exp is exact whatever its value
-        new_terms = jnp.sum(jnp.exp((v - top[:, None]) / tau[:, None]), axis=1)
-        lse_sum = acc.lse_sum * jnp.exp((acc.lse_top - top) / tau) + jnp.where(counted, new_terms,
-                                                                               0.0)
+        v = jnp.where(counted, v, top[:, None])  # double where: no overflow even when unused
+        new_terms = jnp.where(counted, jnp.sum(jnp.exp((v - top[:, None]) / tau[:, None]), axis=1),
+                              0.0)
+        lse_sum = acc.lse_sum * jnp.exp((acc.lse_top - top) / tau) + new_terms
         return FlightStats(
             n=acc.n + 1, sse_pos=acc.sse_pos + se_pos, sse_psi=acc.sse_psi + se_psi,
             effort=acc.effort + effort, n_late=acc.n_late + late,
@@ -117,7 +118,7 @@ def smooth_dob_bounds(stats: FlightStats, tau):
     """Log-sum-exp over seeds and time of ‖h_j e_j‖ (3,): a smooth, upper e_max of (49, 65, 80)."""
     top = jax.lax.stop_gradient(stats.lse_top.max(axis=0))
     total = jnp.sum(stats.lse_sum * jnp.exp((stats.lse_top - top[None, :]) / tau[None, :]), axis=0)
-    return top + tau * jnp.log(total)
+    return top + tau * jnp.log(jnp.maximum(total, 1.0))  # ≥ 1 as soon as one sample counted
 
 
 def bound_penalty(cc: CostConfig, gains: Gains, smooth_max):

@@ -1,0 +1,220 @@
+"""Model-uncertainty specs for Monte-Carlo sweeps: parse, validate, sample.
+
+A spec maps a `Params` field to a distribution, in YAML or on the command line:
+
+    m:      {uniform: 10%}          # nominal · U(0.9, 1.1)
+    I:      {normal: 5%}            # nominal · N(1, 0.05²), truncated at ±3σ, per axis
+    lam:    {uniform: [0.5, 0.8]}   # absolute bounds [lo, hi]
+    t_fail: {normal: [30, 4]}       # absolute mean, std [s], truncated at ±3σ
+    W6:     none                    # (CLI) leave at the scenario's value
+
+CLI form: `NAME=KIND:R%`, `NAME=KIND:A,B` or `NAME=none`. Vector fields (I, Cd) draw every axis
+independently. Each flight draws parameter `p` from `fold_in(key, PARAMS.index(p))`, so adding or
+removing one parameter never changes another's draws.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from pathlib import Path
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import yaml
+
+from dobjax.params import Config, Params
+
+# Sweepable fields, in the (fixed) order that names their random streams, and their domains.
+PARAMS = ("m", "I", "Cd", "lam", "t_fail", "W6", "lag_pole")
+DOMAIN = {  # (lowest allowed, whether the bound itself is allowed)
+    "m": (0.0, False), "I": (0.0, False), "Cd": (0.0, True), "lam": (0.0, True),
+    "t_fail": (0.0, True), "W6": (0.0, True), "lag_pole": (0.0, False),
+}
+UPPER = {"lam": 1.0}  # λ is an effectiveness: at most 1
+UNITS = {"m": "kg", "I": "kg m2", "Cd": "-", "lam": "-", "t_fail": "s", "W6": "m/s",
+         "lag_pole": "rad/s"}
+AXES = {"I": ("x", "y", "z"), "Cd": ("x", "y", "z")}
+KINDS = ("uniform", "normal")
+TRUNCATE = 3.0  # normal draws are truncated at ±3σ, so a spec's support is finite and checkable
+
+
+class SpecError(ValueError):
+    """A malformed uncertainty spec; the message is one line naming the source and the field."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Dist:
+    """One parameter's distribution. `a, b` = (lo, hi) for uniform, (mean, std) for normal;
+    with `relative` they are factors of the nominal value (10 % → uniform (0.9, 1.1))."""
+
+    kind: str
+    a: float
+    b: float
+    relative: bool
+
+    def support(self) -> tuple[float, float]:
+        """Smallest and largest value (factor if relative) a draw can take."""
+        if self.kind == "uniform":
+            return self.a, self.b
+        return self.a - TRUNCATE * self.b, self.a + TRUNCATE * self.b
+
+    def describe(self) -> str:
+        if self.relative:
+            r = (self.b - self.a) / 2 if self.kind == "uniform" else self.b
+            return f"{self.kind}:{100 * r:g}%"
+        return f"{self.kind}:{self.a:g},{self.b:g}"
+
+
+Spec = tuple  # tuple[tuple[str, Dist], ...] in PARAMS order: hashable, so a static jit argument
+
+
+def _number(x, where):
+    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+        raise SpecError(f"{where}: expected a finite number, got {x!r}")
+    return float(x)
+
+
+def parse_dist(name: str, kind, value, where: str) -> Dist:
+    """A `Dist` from a kind and either 'R%' or a pair of numbers; SpecError if malformed."""
+    where = f"{where}: {name}"
+    if name not in PARAMS:
+        raise SpecError(f"{where}: unknown parameter (sweepable: {', '.join(PARAMS)})")
+    if kind not in KINDS:
+        raise SpecError(f"{where}: unknown distribution {kind!r} (choose from {', '.join(KINDS)})")
+    if isinstance(value, str) and re.fullmatch(r"\s*[-+0-9.eE]+\s*%\s*", value):
+        r = float(value.strip().rstrip("%")) / 100.0
+        if not (math.isfinite(r) and r >= 0):
+            raise SpecError(f"{where}: relative spread must be a non-negative percentage, "
+                            f"got {value!r}")
+        dist = Dist(kind, 1 - r, 1 + r, True) if kind == "uniform" else Dist(kind, 1.0, r, True)
+    elif isinstance(value, (list, tuple)) and len(value) == 2:
+        a, b = (_number(v, where) for v in value)
+        if kind == "uniform" and a > b:
+            raise SpecError(f"{where}: range lo > hi ({a:g} > {b:g})")
+        if kind == "normal" and b < 0:
+            raise SpecError(f"{where}: standard deviation must be non-negative, got {b:g}")
+        dist = Dist(kind, a, b, False)
+    else:
+        shape = "[lo, hi]" if kind == "uniform" else "[mean, std]"
+        raise SpecError(f"{where}: expected 'R%' or {shape}, got {value!r}")
+    _check_domain(name, dist, where)
+    return dist
+
+
+def _check_domain(name: str, dist: Dist, where: str) -> None:
+    nominal = np.atleast_1d(np.asarray(getattr(Params(), name), dtype=float))
+    lo, hi = dist.support()
+    if dist.relative:  # nominal values are positive for every sweepable field
+        lo, hi = lo * nominal.min(), hi * nominal.max()
+    floor, closed = DOMAIN[name]
+    if lo < floor or (lo == floor and not closed):
+        op = ">=" if closed else ">"
+        raise SpecError(f"{where}: draws must be {op} {floor:g}, but the support reaches {lo:g}")
+    if name in UPPER and hi > UPPER[name]:
+        raise SpecError(f"{where}: draws must be <= {UPPER[name]:g}, "
+                        f"but the support reaches {hi:g}")
+
+
+def _canonical(entries: dict) -> Spec:
+    return tuple((p, entries[p]) for p in PARAMS if p in entries)
+
+
+def parse_mapping(doc, where: str) -> dict:
+    """{name: Dist} from a YAML mapping `name: {kind: value}`."""
+    if not isinstance(doc, dict):
+        raise SpecError(f"{where}: expected a mapping 'parameter: {{distribution: value}}', "
+                        f"got {type(doc).__name__}")
+    out = {}
+    for name, entry in doc.items():
+        if not (isinstance(entry, dict) and len(entry) == 1):
+            raise SpecError(f"{where}: {name}: expected one '{{uniform|normal: value}}', "
+                            f"got {entry!r}")
+        (kind, value), = entry.items()
+        out[str(name)] = parse_dist(str(name), kind, value, where)
+    return out
+
+
+def load_spec(path) -> dict:
+    """{name: Dist} from a YAML file; SpecError (one line) if unreadable or malformed."""
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise SpecError(f"{path}: cannot read ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f" at line {mark.line + 1}" if mark is not None else ""
+        raise SpecError(f"{path}: not valid YAML{line}") from None
+    return parse_mapping(doc, str(path))
+
+
+def apply_overrides(entries: dict, overrides) -> dict:
+    """Apply CLI overrides `NAME=KIND:R%`, `NAME=KIND:A,B`, `NAME=none` to a parsed spec."""
+    entries = dict(entries)
+    for text in overrides or ():
+        where = f"--vary {text!r}"
+        name, sep, rest = text.partition("=")
+        name = name.strip()
+        if not sep:
+            raise SpecError(f"{where}: expected NAME=KIND:VALUE or NAME=none")
+        if rest.strip() == "none":
+            if name not in PARAMS:
+                raise SpecError(f"{where}: {name}: unknown parameter "
+                                f"(sweepable: {', '.join(PARAMS)})")
+            entries.pop(name, None)
+            continue
+        kind, sep, value = rest.partition(":")
+        if not sep:
+            raise SpecError(f"{where}: expected NAME=KIND:VALUE or NAME=none")
+        if "," in value:
+            try:
+                value = [float(v) for v in value.split(",")]
+            except ValueError:
+                raise SpecError(f"{where}: expected two numbers A,B, got {value!r}") from None
+        entries[name] = parse_dist(name, kind.strip(), value, "--vary")
+    return entries
+
+
+def active(entries: dict, cfg: Config) -> tuple[Spec, list[str]]:
+    """(spec of the parameters that act in this scenario, names left out because they do not).
+
+    λ and onset only act with `cfg.failure`, W6 with `cfg.dryden`, the lag pole with
+    `cfg.rotor_lag`, C_d with wind or turbulence.
+    """
+    acts = {"lam": cfg.failure, "t_fail": cfg.failure, "W6": cfg.dryden,
+            "lag_pole": cfg.rotor_lag, "Cd": cfg.wind or cfg.dryden}
+    keep = {p: d for p, d in entries.items() if acts.get(p, True)}
+    return _canonical(keep), [p for p in PARAMS if p in entries and p not in keep]
+
+
+def spec_dict(spec: Spec) -> dict:
+    return {name: dist.describe() for name, dist in spec}
+
+
+def sample(spec: Spec, key, nominal: Params) -> dict:
+    """One flight's draws {name: value (shape of the field)}; traceable, vmap over keys."""
+    out = {}
+    for name, dist in spec:
+        base = jnp.asarray(getattr(nominal, name))
+        k = jax.random.fold_in(key, PARAMS.index(name))
+        if dist.kind == "uniform":
+            x = dist.a + (dist.b - dist.a) * jax.random.uniform(k, base.shape, base.dtype)
+        else:
+            z = jax.random.truncated_normal(k, -TRUNCATE, TRUNCATE, base.shape, base.dtype)
+            x = dist.a + dist.b * z
+        out[name] = base * x if dist.relative else x
+    return out
+
+
+def columns(spec: Spec) -> list[tuple[str, str, int | None]]:
+    """CSV columns of the draws: (column name, field, axis index or None)."""
+    cols = []
+    for name, _ in spec:
+        if name in AXES:
+            cols += [(f"{name}_{ax}", name, i) for i, ax in enumerate(AXES[name])]
+        else:
+            cols.append((name, name, None))
+    return cols
