@@ -1,0 +1,232 @@
+"""experiments/: metric functions against hand-made signals; both scripts end to end (2 s)."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from dobjax import paper_gains
+from experiments import metrics, scenario1, scenario2
+from tuning.gains_io import save_gains
+from tuning.io import cli_errors
+
+ROOT = Path(__file__).resolve().parents[1]
+HORIZON = "2"
+
+# --- metrics: independent truths ------------------------------------------------------------------
+
+
+def test_total_variation_of_a_square_wave_is_4_A_f():
+    A, f, dt, T = 0.7, 2.0, 1e-3, 10.0
+    t = np.arange(0.0, T + dt / 2, dt)
+    u = A * np.sign(np.sin(2 * np.pi * f * t + 0.1))  # phase: no sample sits on a jump
+    tv = metrics.total_variation_rate(t, np.column_stack([u, -2 * u]))
+    np.testing.assert_allclose(tv, [4 * A * f, 8 * A * f], rtol=1e-12)
+
+
+def test_total_variation_of_a_ramp_is_its_slope():
+    t = np.linspace(0.0, 3.0, 301)
+    np.testing.assert_allclose(metrics.total_variation_rate(t, -2.5 * t), 2.5, rtol=1e-12)
+
+
+def test_settling_time_of_an_exponential():
+    tau, e0, band, dt = 0.8, 0.5, 0.05, 1e-3
+    t = np.arange(0.0, 10.0, dt)
+    ts = metrics.settling_time(t, -e0 * np.exp(-t / tau), band)
+    assert abs(ts - tau * math.log(e0 / band)) <= dt
+
+
+def test_settling_time_edge_cases():
+    t = np.linspace(0.0, 1.0, 11)
+    assert metrics.settling_time(t, np.full(11, 0.01), 0.05) == 0.0  # always inside
+    assert metrics.settling_time(t, t, 0.5) is None  # leaves the band and ends outside
+    e = np.zeros(11)
+    e[3] = 1.0  # one excursion at t = 0.3: settled from the next sample
+    assert metrics.settling_time(t, e, 0.5) == pytest.approx(0.4)
+
+
+def test_max_abs_after():
+    t = np.arange(5.0)
+    y = np.array([[9.0, -9.0], [1.0, -3.0], [-2.0, 0.5], [0.0, 1.0], [1.5, 0.0]])
+    np.testing.assert_array_equal(metrics.max_abs_after(t, y, 1.0), [2.0, 3.0])
+    assert metrics.max_abs_after(t, y, 10.0) is None
+
+
+def test_tracking_errors_sign_and_heading_wrap():
+    X = np.zeros((1, 12))
+    X[0, [0, 1, 8, 9]] = [0.2, -0.1, 10.0, math.radians(179.0)]
+    e = metrics.tracking_errors(X, np.array([1.0, 1.0]), np.array([10.5, math.radians(-179.0)]))
+    np.testing.assert_allclose(e[0], [0.8, 1.1, 0.5, math.radians(2.0)], atol=1e-12)
+
+
+def test_frozen_flight_is_cut_where_it_froze():
+    X = np.zeros((6, 12))
+    X[:, 0] = [0.0, 1.0, 2.0, 3.0, 3.0, 3.0]
+    assert metrics.frozen_from(X) == 3
+    assert metrics.healthy_length(X, diverged=True) == 4
+    assert metrics.healthy_length(X, diverged=False) == 6
+    X[:, 0] = np.arange(6.0)
+    assert metrics.frozen_from(X) == 5
+
+
+def _flight(n=201, dt=0.01, diverged=False):
+    """A hand-made hover: x, y, z, ψ at the set-point after t = 1 s, roll 10° at t = 0.5 s."""
+    t = np.arange(n) * dt
+    X = np.zeros((n, 12))
+    X[:, [0, 1]] = 0.8 * np.minimum(t, 1.0)[:, None]
+    X[:, 8] = 10.5
+    X[:, 9] = math.radians(30.0)
+    X[50, 4] = math.radians(10.0)
+    X[:, 6] = 1e-9 * t  # a live flight never stands exactly still
+    U = np.zeros((n, 4))
+    U[:, 1] = np.where(np.arange(n) % 2, 0.5, -0.5)  # ±0.5 N m every sample: TV 1 N m per sample
+    d = np.zeros((n, 6))
+    d[:, 4] = -3.0
+    dhat = d.copy()
+    dhat[:, 4] = -3.0 + np.where(t < 1.0, 5.0, 0.25)  # large before the transient window only
+    if diverged:
+        X[120:] = X[119]
+    return SimpleNamespace(t=t, X=X, U=U, d=d, dhat=dhat, diverged=np.bool_(diverged))
+
+
+def test_flight_metrics_of_a_hand_made_flight():
+    m = metrics.flight_metrics(_flight(), np.array([0.8, 0.8]), np.array([10.5, math.radians(30)]))
+    assert m["diverged"] is False and m["diverged_at_s"] is None
+    assert m["max_error"]["x_m"] == pytest.approx(0.8)
+    assert m["final_error"] == {"x_m": 0.0, "y_m": 0.0, "z_m": 0.0, "psi_deg": 0.0}
+    assert m["settling_time_s"]["x"] == pytest.approx(0.94)  # 0.8 (1 − t) ≤ 0.05 from t = 0.9375
+    assert m["max_dob_error"]["dz_N"] == pytest.approx(0.25)
+    assert m["max_tilt_deg"]["roll"] == pytest.approx(10.0)
+    assert m["chattering_per_s"]["U2_Nm"] == pytest.approx(1.0 / 0.01)
+
+
+def test_flight_metrics_stop_at_divergence():
+    m = metrics.flight_metrics(_flight(diverged=True), np.array([0.8, 0.8]),
+                               np.array([10.5, math.radians(30)]))
+    assert m["diverged"] is True
+    assert m["diverged_at_s"] == pytest.approx(1.19)
+    assert m["max_error_late"] is None  # nothing after 10 s survives the cut
+
+
+# --- the scripts, end to end ----------------------------------------------------------------------
+
+S1_FILES = ["fig1_disturbances.png", "fig2_dob_error.png", "fig3_position_errors.png",
+            "fig4_attitude.png", "fig5_controls.png", "fig6_errors_sgn.png",
+            "fig7_controls_sgn.png", "metrics.json"]
+S2_FILES = ["fig8_position_errors.png", "fig9_attitude.png", "fig10_controls.png", "metrics.json"]
+RUN_KEYS = {"diverged", "diverged_at_s", "final_error", "max_error", "max_error_late",
+            "settling_time_s", "max_dob_error", "max_tilt_deg", "max_abs_input",
+            "chattering_per_s", "wall_time_s", "wall_time_cached_s"}
+
+
+@pytest.fixture(scope="module")
+def s1_out(tmp_path_factory):
+    out = tmp_path_factory.mktemp("s1")
+    assert scenario1.main(["--out", str(out), "--horizon", HORIZON]) == 0
+    return out
+
+
+@pytest.fixture(scope="module")
+def s2_out(tmp_path_factory):
+    out = tmp_path_factory.mktemp("s2")
+    assert scenario2.main(["--out", str(out), "--horizon", HORIZON]) == 0
+    return out
+
+
+def _check_outputs(out: Path, files: list[str]) -> dict:
+    assert sorted(p.name for p in out.iterdir()) == sorted(files)  # no temp files left behind
+    for name in files[:-1]:
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    doc = json.loads((out / "metrics.json").read_text())
+    assert doc["horizon_s"] == float(HORIZON) and doc["dtype"] == "float64"
+    for run in doc["runs"].values():
+        assert set(run) == RUN_KEYS
+        assert run["wall_time_s"] > 0 and run["wall_time_cached_s"] > 0
+    return doc
+
+
+def test_scenario1_end_to_end(s1_out):
+    doc = _check_outputs(s1_out, S1_FILES)
+    assert set(doc["runs"]) == {"sat", "sgn"} and doc["gains"] == "paper"
+    for run in doc["runs"].values():
+        assert run["diverged"] is False
+        # The errors start at set-point − initial state (Table 1): 0.8, 0.8, 0.5 m, 30°.
+        for key, start in [("x_m", 0.8), ("y_m", 0.8), ("z_m", 0.5), ("psi_deg", 30.0)]:
+            assert start * (1 - 1e-9) <= run["max_error"][key] < 1.1 * start
+            assert abs(run["final_error"][key]) < start
+        # U2 is unaffected by the front-rotor failure and there is none before 30 s (§4).
+        assert run["max_dob_error"]["dp_Nm"] < 1e-9
+        assert 0 < run["max_tilt_deg"]["roll"] < 45
+    sat, sgn = doc["runs"]["sat"], doc["runs"]["sgn"]
+    assert sgn["chattering_per_s"]["U1_N"] > 10 * sat["chattering_per_s"]["U1_N"]
+
+
+def test_scenario2_end_to_end(s2_out):
+    doc = _check_outputs(s2_out, S2_FILES)
+    runs = doc["runs"]
+    assert set(runs) == {"paper", "baseline", "baseline_Ld4"}
+    assert not runs["paper"]["diverged"] and not runs["baseline"]["diverged"]
+    assert runs["baseline_Ld4"]["diverged"] and 0 < runs["baseline_Ld4"]["diverged_at_s"] < 2
+    for key in ("roll", "pitch"):  # the baseline overshoots more (Fig. 9)
+        assert runs["baseline"]["max_tilt_deg"][key] > runs["paper"]["max_tilt_deg"][key]
+
+
+def test_scenario1_with_a_gains_file_equals_table_4(s1_out, tmp_path):
+    path = tmp_path / "paper.yaml"
+    save_gains(path, paper_gains())
+    out = tmp_path / "out"
+    assert scenario1.main(["--out", str(out), "--horizon", HORIZON, "--gains", str(path)]) == 0
+    doc, ref = (json.loads((d / "metrics.json").read_text()) for d in (out, s1_out))
+    assert doc["gains"] == str(path)
+    for name in ("sat", "sgn"):
+        for d in (doc, ref):
+            d["runs"][name].pop("wall_time_s"), d["runs"][name].pop("wall_time_cached_s")
+        assert doc["runs"][name] == ref["runs"][name]
+
+
+def _cli_in_process(main, argv, capsys) -> tuple[int, list[str]]:
+    """What `sys.exit(cli_errors(main))` does, without a new interpreter: (status, stderr lines)."""
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_:
+        cli_errors(lambda: main(argv))
+    return exit_.value.code, capsys.readouterr().err.strip().splitlines()
+
+
+def _bad_gains(tmp_path, case: str) -> Path:
+    path = tmp_path / "gains.yaml"
+    if case == "malformed":
+        path.write_text("k: [1, 2\nl: ]\n")
+    return path
+
+
+@pytest.mark.parametrize("script", [scenario1, scenario2], ids=["scenario1", "scenario2"])
+@pytest.mark.parametrize("case", ["missing", "malformed"])
+def test_bad_gains_file_is_a_one_line_error(script, case, tmp_path, capsys):
+    path, out = _bad_gains(tmp_path, case), tmp_path / "out"
+    code, lines = _cli_in_process(script.main, ["--gains", str(path), "--out", str(out)], capsys)
+    assert code == 2
+    assert len(lines) == 1 and lines[0].startswith("error: ") and str(path) in lines[0]
+    assert not out.exists()
+
+
+def test_bad_horizon_is_a_one_line_error(tmp_path, capsys):
+    argv = ["--horizon", "2.0005", "--out", str(tmp_path / "out")]
+    code, lines = _cli_in_process(scenario1.main, argv, capsys)
+    assert code == 2
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "horizon" in lines[0]
+
+
+def test_the_command_line_exits_2_on_a_malformed_gains_file(tmp_path):
+    path = _bad_gains(tmp_path, "malformed")
+    proc = subprocess.run([sys.executable, "-m", "experiments.scenario1", "--gains", str(path),
+                           "--out", str(tmp_path / "out")], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == [f"error: {path}: not valid YAML at line 2"]
