@@ -1,0 +1,183 @@
+"""The closed loop: RK4, equilibrium, convergence order, batching, logged diagnostics, and the
+independent float64 reference trajectory of scenario 2 (shared/truth)."""
+
+from pathlib import Path
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from helpers import batch_flights, flight, tree_allclose, tree_max_abs_diff
+
+from dobjax import scenarios, sim, simulate, simulate_batch, wind
+from dobjax.params import Params
+
+P = Params()
+TRUTH = Path(__file__).parents[2] / "shared" / "truth" / "scenario2_paper.npz"
+
+
+def eq17_by_hand(lam, la=P.la, b=P.b, d=P.kd):
+    return np.array([
+        [(3 + lam) / 4, 0, (1 - lam) / (2 * la), (b - b * lam) / (4 * d)],
+        [0, 1, 0, 0],
+        [(la - la * lam) / 4, 0, (1 + lam) / 2, b * la * (-1 + lam) / (4 * d)],
+        [(d - d * lam) / (4 * b), 0, d * (-1 + lam) / (2 * b * la), (3 + lam) / 4],
+    ])
+
+
+# ---------------------------------------------------------------- the integrator
+
+
+def test_rk4_step_is_the_fourth_order_taylor_polynomial_on_a_linear_pytree():
+    """For ṡ = A s one classical RK4 step is exactly Σ_{k≤4} (hA)^k / k! s."""
+    A = np.array([[-0.3, 1.2], [-2.0, -0.1]])
+    s0 = {"a": jnp.asarray([1.0, -0.5]), "b": jnp.asarray(2.0)}
+    h = 0.1
+
+    def fun(t, s):
+        return {"a": jnp.asarray(A) @ s["a"], "b": -3.0 * s["b"]}
+
+    s1 = sim.rk4(fun, 0.0, s0, h)
+    hA = h * A
+    taylor = np.eye(2) + hA + hA @ hA / 2 + hA @ hA @ hA / 6 + hA @ hA @ hA @ hA / 24
+    np.testing.assert_allclose(np.asarray(s1["a"]), taylor @ np.asarray(s0["a"]), rtol=1e-14)
+    x = -3.0 * h
+    assert float(s1["b"]) == pytest.approx(2.0 * (1 + x + x**2 / 2 + x**3 / 6 + x**4 / 24),
+                                           rel=1e-14)
+
+
+def test_rk4_is_exact_for_a_cubic_in_time():
+    """ṡ = 4t³ − 3t² + 1 (state-independent): RK4 reduces to Simpson's rule, exact for cubics;
+    this pins the stage times t, t + h/2, t + h/2, t + h."""
+    def fun(t, s):
+        return 4 * t**3 - 3 * t**2 + 1.0 + 0.0 * s
+
+    t0, h = 0.7, 0.3
+    s1 = float(sim.rk4(fun, t0, jnp.asarray(0.0), h))
+
+    def antiderivative(t):
+        return t**4 - t**3 + t
+
+    assert s1 == pytest.approx(antiderivative(t0 + h) - antiderivative(t0), rel=1e-14)
+
+
+SMOOTH = dict(wind=False, dryden=False, failure=False, disc="tanh", horizon=2.0)
+
+
+def test_rk4_converges_at_fourth_order_in_the_closed_loop():
+    """Disturbance-free, smooth (tanh) flight, 2 s, logged every 40 ms at four step sizes."""
+    dts = [4e-3, 2e-3, 1e-3, 5e-4]
+    X = {}
+    for dt in dts:
+        log_every = int(round(0.04 / dt))
+        cfg, params, gains = scenarios.scenario1(**SMOOTH, dt=dt, log_every=log_every)
+        traj = simulate(cfg, params, gains, jax.random.PRNGKey(0))
+        np.testing.assert_allclose(np.asarray(traj.t), 0.04 * np.arange(51), atol=1e-12)
+        X[dt] = np.asarray(traj.X)
+    assert np.ptp(X[5e-4][:, 0]) > 0.05  # the flight actually moves (toward x1d = 0.8 m)
+    errs = np.array([np.abs(X[dt] - X[5e-4]).max() for dt in dts[:3]])
+    order = np.polyfit(np.log(dts[:3]), np.log(errs), 1)[0]
+    assert 3.5 < order < 4.5, (order, errs)
+
+
+# ---------------------------------------------------------------- equilibrium
+
+
+def test_closed_loop_hover_at_the_set_point_stays_put():
+    """Set-point = initial state, no wind / failure / lag: nothing may move (to round-off).
+
+    Same Config as one of the convergence runs above, so it reuses that compilation.
+    """
+    cfg, params, gains = scenarios.scenario1(**SMOOTH, dt=1e-3, log_every=40,
+                                             x1d=np.array([0.0, 0.0]), x5d=np.array([10.0, 0.0]))
+    traj = simulate(cfg, params, gains, jax.random.PRNGKey(0))
+    X0 = np.zeros(12)
+    X0[8] = 10.0
+    np.testing.assert_allclose(np.asarray(traj.X), np.broadcast_to(X0, traj.X.shape), rtol=0,
+                               atol=1e-9)
+    np.testing.assert_allclose(np.asarray(traj.U),
+                               np.broadcast_to([P.m * P.g, 0, 0, 0], traj.U.shape), atol=1e-9)
+    np.testing.assert_allclose(np.asarray(traj.dhat), 0.0, atol=1e-9)
+    np.testing.assert_allclose(np.asarray(traj.d), 0.0, atol=1e-9)
+    assert not bool(traj.diverged)
+    assert traj.t.shape == (cfg.n_log,) and float(traj.t[-1]) == pytest.approx(2.0)
+
+
+# ---------------------------------------------------------------- batching and diagnostics
+
+SEEDS = (0, 1, 2)
+
+
+def test_simulate_batch_equals_single_runs():
+    """Scenario 1 with Dryden turbulence: a batch over three keys equals three single flights.
+
+    (Full 50 s, so the flights are shared with the paper-claims tests of test_scenarios.py.)
+    """
+    batch = batch_flights("scenario1", SEEDS)
+    singles = [flight("scenario1", seed) for seed in SEEDS]
+    stacked = jax.tree.map(lambda *xs: np.stack(xs), *singles)
+    assert tree_allclose(batch, stacked, rtol=1e-10, atol=1e-12), tree_max_abs_diff(batch, stacked)
+    assert batch.X.shape == (3, 5001, 12)
+    # The seeds matter: different turbulence, hence different flights.
+    assert np.abs(batch.wind[0] - batch.wind[1]).max() > 0.1
+
+
+def test_logged_disturbance_is_drag_plus_failure_by_hand():
+    """d of the Trajectory (eq 23) rebuilt from the logged state, inputs and wind: drag
+    (eqs 15–16) + failure force resolved by eq 19 + failure moments eq 20 (λ = 0.6 from 30 s)."""
+    tr = flight("scenario1", 0)
+    t, X, U, vw, d, Uapp = tr.t, tr.X, tr.U, tr.wind, tr.d, tr.U_applied
+    phi, th, psi = X[:, 4], X[:, 5], X[:, 9]
+    sf, cf, st, ct, sp, cp = (np.sin(phi), np.cos(phi), np.sin(th), np.cos(th), np.sin(psi),
+                              np.cos(psi))
+    R = np.stack([np.stack([ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp], -1),
+                  np.stack([ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp], -1),
+                  np.stack([-st, sf * ct, cf * ct], -1)], -2)  # (N, 3, 3), eq 1
+    rel = X[:, [2, 3, 10]] - vw
+    F = -0.5 * P.rho * P.Cd * np.einsum("nij,j->ni", np.abs(R), P.Ab) * rel**2 * np.sign(rel)
+    failed = t >= 30.0
+    assert failed.any() and (~failed).any()
+    Ubar = np.where(failed[:, None], U @ eq17_by_hand(0.6).T, U)
+    du = Ubar - U
+    expected = np.stack([F[:, 0] + R[:, 0, 2] * du[:, 0], F[:, 1] + R[:, 1, 2] * du[:, 0],
+                         du[:, 1], du[:, 2], F[:, 2] + R[:, 2, 2] * du[:, 0], du[:, 3]], -1)
+    np.testing.assert_allclose(d, expected, rtol=1e-9, atol=1e-10)
+    np.testing.assert_allclose(Uapp, Ubar, rtol=1e-12, atol=1e-12)
+    # the logged wind is the mean profile (eq 12) plus a Dryden gust of a few m/s
+    ts = t[::50]
+    gust = vw[::50] - np.stack([np.asarray(wind.mean_wind(ti, P)) for ti in ts])
+    assert 0.3 < np.abs(gust).mean() < 5.0
+
+
+@pytest.mark.slow
+def test_simulate_batch_over_params_equals_single_runs():
+    cfg, params, gains = scenarios.scenario1()
+    masses = np.array([2.0, 2.25, 2.6])
+    batched = params._replace(
+        **{name: np.stack([np.asarray(getattr(params, name), dtype=float)] * 3)
+           for name in params._fields})
+    batched = batched._replace(m=masses)
+    keys = jnp.stack([jax.random.PRNGKey(s) for s in SEEDS])
+    out = jax.tree.map(np.asarray, simulate_batch(cfg, batched, gains, keys, batched_params=True))
+    for i in range(3):
+        single = flight("scenario1", SEEDS[i], m=float(masses[i]))
+        one = jax.tree.map(lambda a, i=i: a[i], out)
+        assert tree_allclose(one, single, rtol=1e-10, atol=1e-12), tree_max_abs_diff(one, single)
+    assert np.abs(out.U[0, :, 0] - out.U[2, :, 0]).max() > 1.0  # the mass matters
+
+
+# ---------------------------------------------------------------- the independent reference
+
+
+def test_scenario2_matches_the_independent_reference_trajectory():
+    if not TRUTH.exists():
+        pytest.skip(f"reference trajectory not found at {TRUTH} (shared/ not beside the repo)")
+    ref = np.load(TRUTH)
+    traj = flight("scenario2", controller="paper")
+    np.testing.assert_allclose(traj.t, ref["t"], rtol=0, atol=1e-9)
+    assert not bool(traj.diverged)
+    for name in ("X", "U", "d", "dhat"):
+        got, want = getattr(traj, name), ref[name]
+        assert got.shape == want.shape, name
+        err = np.abs(got - want).max()
+        assert err < 1e-6, f"{name}: max |error| {err:.3e}"
