@@ -7,16 +7,17 @@ The two are written independently so a test can check that f(X, U) + B_d d repro
 from __future__ import annotations
 
 import jax.numpy as jnp
+import numpy as np
 
 from dobjax.params import Params
 
 # Index sets of the paper ordering.
 X1, X2, X3, X4, X5, X6 = (slice(i, i + 2) for i in range(0, 12, 2))
-POS = jnp.array([0, 1, 8])  # x, y, z
-VEL = jnp.array([2, 3, 10])  # ẋ, ẏ, ż
-ANG = jnp.array([4, 5, 9])  # φ, θ, ψ
-RATE = jnp.array([6, 7, 11])  # p, q, r
-DOB_ROWS = jnp.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
+POS = np.array([0, 1, 8])  # x, y, z
+VEL = np.array([2, 3, 10])  # ẋ, ẏ, ż
+ANG = np.array([4, 5, 9])  # φ, θ, ψ
+RATE = np.array([6, 7, 11])  # p, q, r
+DOB_ROWS = np.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
 
 
 def rotation(phi, theta, psi):

@@ -93,8 +93,11 @@ class Config:
         return self.n_steps // self.log_every + 1
 
 
-def validate(cfg: Config, params: Params, gains: Gains) -> None:
-    """Raise ValueError with a one-line message naming the offending field."""
+def validate(cfg: Config, params: Params, gains: Gains, batched_params: bool = False) -> None:
+    """Raise ValueError with a one-line message naming the offending field.
+
+    With `batched_params`, every Params leaf carries a leading batch axis of one common length.
+    """
     if not (cfg.dt > 0 and math.isfinite(cfg.dt)):
         raise ValueError(f"cfg.dt must be a positive finite number, got {cfg.dt!r}")
     if not (cfg.horizon > 0 and math.isfinite(cfg.horizon)):
@@ -118,6 +121,8 @@ def validate(cfg: Config, params: Params, gains: Gains) -> None:
         except (TypeError, ValueError):
             raise ValueError(f"params.{name} must be numeric, got {value!r}") from None
         shape = np.shape(Params._field_defaults[name])
+        if batched_params:
+            shape = (np.shape(params.m)[:1] or (None,)) + shape
         if arr.shape != shape:
             raise ValueError(f"params.{name} must have shape {shape}, got {arr.shape}")
         if not np.all(np.isfinite(arr)):

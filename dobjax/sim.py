@@ -172,6 +172,5 @@ _batched_jit = jax.jit(_batched, static_argnums=(0, 4))
 
 def simulate_batch(cfg: Config, params: Params, gains: Gains, keys, batched_params: bool = False):
     """vmap over keys (B, …) and, with `batched_params`, over a Params with leading axis B."""
-    if not batched_params:
-        validate(cfg, params, gains)
+    validate(cfg, params, gains, batched_params)
     return _batched_jit(cfg, params, gains, keys, 0 if batched_params else None)

@@ -48,27 +48,36 @@ def seed_keys(base_seed: int, start: int, count: int):
     return jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(start, start + count))
 
 
-def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
-    """θ ↦ (loss, aux), ∇θ loss by reverse mode (checkpointed) or forward mode (jacfwd)."""
+def _loss(theta, keys, cfg, cc, params, base):
+    return cost.loss(cfg, cc, params, to_gains(theta, base), keys)
 
-    def f(theta, keys):
-        return cost.loss(cfg, cc, params, to_gains(theta, base), keys)
 
-    if mode == "reverse":
-        return jax.jit(jax.value_and_grad(f, has_aux=True))
+@jax.jit(static_argnums=(2, 3))
+def _reverse(theta, keys, cfg, cc, params, base):
+    return jax.value_and_grad(_loss, has_aux=True)(theta, keys, cfg, cc, params, base)
 
-    def with_value(theta, keys):
-        val, aux = f(theta, keys)
+
+@jax.jit(static_argnums=(2, 3))
+def _forward(theta, keys, cfg, cc, params, base):
+    def with_value(th):
+        val, aux = _loss(th, keys, cfg, cc, params, base)
         return val, (val, aux)
 
-    jac = jax.jacfwd(with_value, has_aux=True)
+    grad, (val, aux) = jax.jacfwd(with_value, has_aux=True)(theta)
+    return (val, aux), grad
 
-    @jax.jit
-    def fwd(theta, keys):
-        g, (val, aux) = jac(theta, keys)
-        return (val, aux), g
 
-    return fwd
+_evaluate = jax.jit(cost.evaluate, static_argnums=(0, 1))
+
+
+def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
+    """θ, keys ↦ ((loss, aux), ∇θ loss) by reverse mode (checkpointed scans) or forward mode
+    (`jax.jacfwd`: memory independent of T, cost ∝ number of decision variables).
+
+    The jitted functions live at module level, so repeated runs in one process compile once.
+    """
+    fun = _reverse if mode == "reverse" else _forward
+    return lambda theta, keys: fun(theta, keys, cfg, cc, params, base)
 
 
 # ----------------------------------------------------------------------------- checkpoints
@@ -231,9 +240,8 @@ def main(argv=None) -> dict:
     wall = time.perf_counter() - t0
 
     tuned = jax.tree.map(np.asarray, to_gains(theta, base))
-    evaluate = jax.jit(cost.evaluate, static_argnums=(0, 1))
-    ev_paper = summarize(evaluate(cfg, cc, params, base, held))
-    ev_tuned = summarize(evaluate(cfg, cc, params, tuned, held))
+    ev_paper = summarize(_evaluate(cfg, cc, params, base, held))
+    ev_tuned = summarize(_evaluate(cfg, cc, params, tuned, held))
     print(report_table(base, tuned, ev_paper, ev_tuned))
     provenance = dict(
         scenario=args.scenario, init=args.init, horizon=args.horizon, dt=args.dt,
