@@ -4,7 +4,8 @@
         [--compare FILE] [--spec FILE] [--vary m=normal:5%] [--chunk 256] [--devices N]
 
 Flight i draws its parameters (`tuning.uncertainty`) and its turbulence from
-`fold_in(key(seed), i)` only, so results do not depend on the chunk size or the device count.
+`fold_in(key(seed), i)` only, so its inputs do not depend on the chunk size, the device count or
+the number of flights.
 Flights are flown in chunks, one `jit` for all of them (the last chunk is padded with the flights
 that follow, then dropped); a chunk's batch axis is split over a 1-D device mesh with `shard_map`,
 and every flight is reduced on the fly (`dobjax.fold`), so a chunk returns ~30 numbers per flight
@@ -17,9 +18,24 @@ over the whole flight; max |d − d̂| per channel and the bound-condition margi
 (eqs 49, 65, 80) over t ≥ `constraints.T_SKIP`. Summary statistics leave out diverged flights;
 the divergence rate comes with a Wilson 95 % interval.
 
-Multi-host: start the same command on every host with `--distributed` (JAX_COORDINATOR_ADDRESS,
-or Slurm / Open MPI, or --coordinator/--num-processes/--process-id); the mesh then spans every
-host's devices and process 0 writes the outputs.
+Reproducibility. The same command gives a bitwise-identical flights.csv and summary.json (timings
+go to run.json). Each device scans over groups of `--batch` flights, one vmap per group, so the
+per-flight program does not depend on `--chunk`: any chunk size gives bitwise-identical results.
+Device count: a mesh of several devices is compiled by XLA's SPMD pipeline, which fuses
+differently from the single-device one, and FMA contraction inside a fusion changes the last bit
+of a few operations (the DOB estimate z + L_d·x, eq 27, is one), which the closed loop then
+carries: results agree to float64 rounding (~1e-15 relative over 2 s, tests/test_sweep.py), to
+~1e-5 over 2 s in float32, not bitwise. Draws and turbulence are bitwise the same on any device
+count, and 2 processes x 1 device give the bitwise result of 1 process x 2 devices.
+
+Model uncertainty in m and I is *matched*: dobjax has one Params for the plant, the controller's
+model (eq 26) and the DOB, so these draws vary the airframe the controller is designed for, not
+a plant-model mismatch. C_d, λ, the onset, W6 and the lag pole act on the plant only.
+
+Multi-host: start the same command on every host with `--distributed` (coordinator from
+JAX_COORDINATOR_ADDRESS, Slurm or Open MPI, or --coordinator/--num-processes/--process-id); the
+mesh then spans every host's devices, every process flies its share of each chunk, and process 0
+writes the outputs. On CPU-only hosts the cross-host gather uses gloo collectives.
 """
 
 from __future__ import annotations
@@ -75,7 +91,6 @@ class Acc(NamedTuple):
     hmax: jnp.ndarray  # (3,) max ‖h_j e_j‖∞ after T_SKIP
 
 
-
 def flight_metrics(cfg: Config, params: Params, gains: Gains, key, settle: float) -> dict:
     """Fly one flight and reduce it on the fly to the per-flight metrics (module docstring)."""
     half = 0.5 * cfg.dt * cfg.log_every  # t = k·dt is inexact in float32: half a sample early
@@ -126,8 +141,8 @@ def _chunk_fn(cfg: Config, spec, settle: float, mesh: Mesh, batch: int):
     """jit(shard_map(lax.map(vmap(flight)))): (idx (C,), seed, nominal, gains) → (draws, metrics).
 
     Each device scans over groups of `batch` flights, each group one vmap: the per-flight program
-    is the same whatever the chunk size or the device count, so results are bitwise identical.
-    (XLA vectorises a vmap of another width differently, which changes the last bits.)
+    is the same whatever the chunk size, so results are bitwise identical for any chunk. (A vmap
+    of another width compiles to other fused loops, which changes the last bits.)
     """
 
     def one(i, seed, nominal, gains):
@@ -196,7 +211,9 @@ def run(cfg: Config, nominal: Params, gains_sets: dict, spec, n: int, *, seed: i
             d, m = _host(fn(idx, seed_g, nominal_g, g))
             parts[label].append(m)
         draws.append(d)
-    cat = lambda chunks: {k: np.concatenate([c[k] for c in chunks])[:n] for k in chunks[0]}  # noqa: E731
+    def cat(chunks):  # drop the padding of the last chunk
+        return {k: np.concatenate([c[k] for c in chunks])[:n] for k in chunks[0]}
+
     return Result(cat(draws) if spec else {}, {k: cat(v) for k, v in parts.items()}, chunk)
 
 
@@ -207,7 +224,7 @@ def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     p = k / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, centre - half), min(1.0, centre + half)
+    return (0.0 if k == 0 else centre - half), (1.0 if k == n else centre + half)
 
 
 def describe(x) -> dict | None:
@@ -264,10 +281,48 @@ def flights_csv(result: Result, spec) -> str:
     return "\n".join(lines) + "\n"
 
 
+def read_flights(path) -> Result:
+    """A Result back from a flights.csv (values as written: float32 runs stay float32-exact)."""
+    import csv
+
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows:
+        raise ValueError(f"{path}: no flights")
+    labels = list(dict.fromkeys(r["gains"] for r in rows))
+    first = [r for r in rows if r["gains"] == labels[0]]
+    draws = {}
+    for col in rows[0]:
+        field, _, ax = col.rpartition("_")
+        if col in uncertainty.PARAMS:
+            draws[col] = np.array([float(r[col]) for r in first])
+        elif field in uncertainty.AXES and ax in uncertainty.AXES[field]:
+            draws.setdefault(field, []).append([float(r[col]) for r in first])
+    draws = {k: np.array(v).T if k in uncertainty.AXES else v for k, v in draws.items()}
+    metrics = {}
+    for label in labels:
+        sel = [r for r in rows if r["gains"] == label]
+        m = {c: np.array([float(r[c]) for r in sel]) for c in METRICS}
+        metrics[label] = m | {"diverged": np.array([r["diverged"] == "true" for r in sel])}
+    return Result(draws, metrics, 0)
+
+
 def _png(fig) -> bytes:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
     return buf.getvalue()
+
+
+def _binned_median(ax, x, y, color, bins: int = 10):
+    if x.size < 5 * bins:
+        return
+    edges = np.quantile(x, np.linspace(0, 1, bins + 1))
+    which = np.clip(np.searchsorted(edges, x, side="right") - 1, 0, bins - 1)
+    mid = [np.median(x[which == b]) for b in range(bins)]
+    import matplotlib.patheffects as pe
+
+    ax.plot(mid, [np.median(y[which == b]) for b in range(bins)], color=color, lw=2,
+            path_effects=[pe.Stroke(linewidth=4, foreground="k"), pe.Normal()])
 
 
 def figures(result: Result, spec) -> dict[str, bytes]:
@@ -300,7 +355,8 @@ def figures(result: Result, spec) -> dict[str, bytes]:
         for ax, (name, f, i) in zip(axes.flat, cols, strict=False):
             x = result.draws[f] if i is None else result.draws[f][:, i]
             for k, m in result.metrics.items():
-                ax.scatter(x[ok[k]], m["rms_pos_m"][ok[k]], s=3, alpha=0.35, label=k)
+                pts = ax.scatter(x[ok[k]], m["rms_pos_m"][ok[k]], s=3, alpha=0.3, label=k)
+                _binned_median(ax, x[ok[k]], m["rms_pos_m"][ok[k]], pts.get_facecolor()[0][:3])
                 if (~ok[k]).any():
                     ax.plot(x[~ok[k]], np.full((~ok[k]).sum(), 1.0), "rx", ms=4,
                             transform=ax.get_xaxis_transform())
@@ -309,7 +365,8 @@ def figures(result: Result, spec) -> dict[str, bytes]:
         for ax in list(axes.flat)[len(cols):]:
             ax.set_visible(False)
         axes[0, 0].legend(fontsize=7, markerscale=3)
-        fig.suptitle("RMS position error vs each uncertain parameter (red x at top: diverged)")
+        fig.suptitle("RMS position error vs each uncertain parameter "
+                     "(line: median in 10 quantile bins; red x at top: diverged)")
         fig.tight_layout()
         figs["error_vs_params.png"] = _png(fig)
         plt.close(fig)
@@ -325,9 +382,9 @@ def figures(result: Result, spec) -> dict[str, bytes]:
         ax1.set_xlabel(f"rms_pos_m, {a}")
         ax1.set_ylabel(f"rms_pos_m, {b}")
         ax1.set_title("same flights (draws and turbulence)")
-        ax2.hist(mb["rms_pos_m"][both] - ma["rms_pos_m"][both], bins=60)
+        ax2.hist(1e3 * (mb["rms_pos_m"][both] - ma["rms_pos_m"][both]), bins=60)
         ax2.axvline(0, color="k", lw=1)
-        ax2.set_xlabel(f"rms_pos_m: {b} − {a} [m]")
+        ax2.set_xlabel(f"rms_pos_m: {b} − {a} [mm]")
         ax2.set_ylabel("flights")
         figs["compare.png"] = _png(fig)
         plt.close(fig)
@@ -353,7 +410,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--batch", type=int, default=16,
                     help="flights vmapped together per device (fixes the last bits of results)")
     ap.add_argument("--devices", type=int, help="use the first N devices (default all)")
-    ap.add_argument("--out", required=True, help="output folder")
+    ap.add_argument("--out", help="output folder (required unless --replot)")
+    ap.add_argument("--replot", metavar="DIR", help="only redraw the figures of DIR/flights.csv")
     ap.add_argument("--no-figures", action="store_true")
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     ap.add_argument("--x64", action="store_true", help="fly in float64")
@@ -369,12 +427,27 @@ def _label(spec: str, taken=()) -> str:
     return name + "_b" if name in taken else name
 
 
+def _replot(folder: Path) -> int:
+    from tuning.io import write_atomic
+
+    result = read_flights(folder / "flights.csv")
+    spec = tuple((p, None) for p in uncertainty.PARAMS if p in result.draws)
+    for name, data in figures(result, spec).items():
+        write_atomic(folder / name, data)
+    return 0
+
+
 def main(argv=None) -> int:
     """Validate everything, fly, then write flights.csv, summary.json, run.json and figures."""
     args = _parser().parse_args(argv)
+    if args.replot:
+        return _replot(Path(args.replot))
+    if args.out is None:
+        raise ValueError("--out is required")
     if args.x64:
         jax.config.update("jax_enable_x64", True)
     if args.distributed:
+        jax.config.update("jax_cpu_collectives_implementation", "gloo")  # CPU hosts only
         jax.distributed.initialize(args.coordinator, args.num_processes, args.process_id)
     from dobjax import scenarios
     from tuning.gains_io import resolve_gains

@@ -6,9 +6,11 @@ A spec maps a `Params` field to a distribution, in YAML or on the command line:
     I:      {normal: 5%}            # nominal · N(1, 0.05²), truncated at ±3σ, per axis
     lam:    {uniform: [0.5, 0.8]}   # absolute bounds [lo, hi]
     t_fail: {normal: [30, 4]}       # absolute mean, std [s], truncated at ±3σ
-    W6:     none                    # (CLI) leave at the scenario's value
 
-CLI form: `NAME=KIND:R%`, `NAME=KIND:A,B` or `NAME=none`. Vector fields (I, Cd) draw every axis
+CLI form (`--vary`, applied on top of the file): `NAME=KIND:R%`, `NAME=KIND:A,B`, or `NAME=none`
+to keep the scenario's value. Relative spreads scale the scenario's nominal value. The support
+(uniform bounds, or mean ± 3σ) must lie in the field's domain (m, I, lag pole > 0; C_d, onset,
+W6 ≥ 0; 0 ≤ λ ≤ 1), checked when the spec is read. Vector fields (I, Cd) draw every axis
 independently. Each flight draws parameter `p` from `fold_in(key, PARAMS.index(p))`, so adding or
 removing one parameter never changes another's draws.
 """
