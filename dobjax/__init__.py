@@ -1,4 +1,4 @@
-"""dobjax: a differentiable closed-loop quadrotor simulator (DOB + command-filtered backstepping)."""
+"""dobjax: differentiable closed-loop quadrotor simulation (DOB + command-filtered backstepping)."""
 
 from dobjax import scenarios
 from dobjax.params import Config, Gains, Params, paper_gains

@@ -46,7 +46,8 @@ def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]
     H = Filter(jnp.stack([h.y for h in H]), jnp.stack([h.dy for h in H]))
-    return CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), observer.initial_state(X0, gains.Ld, params))
+    z0 = observer.initial_state(X0, gains.Ld, params)
+    return CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0)
 
 
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):

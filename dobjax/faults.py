@@ -1,4 +1,4 @@
-"""Actuator faults: partial front-rotor failure (eqs 17–20) and first-order rotor lag (scenario 2)."""
+"""Actuator faults: partial front-rotor failure (eqs 17–20), first-order rotor lag (scenario 2)."""
 
 from __future__ import annotations
 

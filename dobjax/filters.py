@@ -17,7 +17,7 @@ class Filter(NamedTuple):
 
 
 def filter_rate(s: Filter, u, a) -> Filter:
-    """ÿ = a0 (u − y) − a1 ẏ for input u (..., 2) and a (..., 2) = (a0, a1): one filter or a stack."""
+    """ÿ = a0 (u − y) − a1 ẏ for input u (..., 2), a (..., 2) = (a0, a1): one filter or a stack."""
     return Filter(s.dy, a[..., 0:1] * (u - s.y) - a[..., 1:2] * s.dy)
 
 

@@ -101,7 +101,7 @@ def f(X, U, params: Params):
 
 
 def Bd_pinv(v, params: Params):
-    """B_d⁺ v for v (12,): B_d has diagonal blocks h2, h4, h6, so B_d⁺ picks rows and divides. (6,)"""
+    """B_d⁺ v (6,) for v (12,): B_d has diagonal blocks h2, h4, h6, so B_d⁺ picks rows, divides."""
     return v[DOB_ROWS] / h_diag(params)
 
 

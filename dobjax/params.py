@@ -20,7 +20,7 @@ class Params(NamedTuple):
 
     m: float = 2.25  # mass [kg]
     g: float = 9.81  # gravity [m/s²]
-    I: jnp.ndarray = np.array([41.3e-3, 42.2e-3, 75.9e-3])  # (3,) Ix, Iy, Iz [kg m²]
+    I: jnp.ndarray = np.array([41.3e-3, 42.2e-3, 75.9e-3])  # noqa: E741  (3,) Ix, Iy, Iz [kg m²]
     rho: float = 1.225  # air density [kg/m³]
     Cd: jnp.ndarray = np.array([1.0, 1.0, 1.0])  # (3,) drag coefficients, inertial x, y, z [-]
     Ab: jnp.ndarray = np.array([0.01, 0.01, 0.02])  # (3,) body-plane areas A_u, A_v, A_w [m²]
@@ -45,7 +45,7 @@ class Gains(NamedTuple):
     """Controller and observer gains (Table 4). `l = (l2, l4, l6)`, `Ld` the diagonal of L_d."""
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
-    l: jnp.ndarray  # (3,) discontinuous-term gains l2, l4, l6
+    l: jnp.ndarray  # noqa: E741  (3,) discontinuous-term gains l2, l4, l6
     Ld: jnp.ndarray  # (6,) DOB gains, diagonal of L_d [1/s]
     a: jnp.ndarray  # (6, 2) command filters H1..H6: rows (a_i0, a_i1)
     eps: float  # width of sat / tanh [same units as the error it acts on]
@@ -57,7 +57,8 @@ def paper_gains() -> Gains:
         k=np.array([1.0, 6.0, 15.0, 20.0, 1.0, 2.0]),
         l=np.array([1.0, 20.0, 2.0]),
         Ld=np.full(6, 4.0),
-        a=np.array([[1.0, 2.0], [25.0, 10.0], [64.0, 16.0], [400.0, 40.0], [1.0, 2.0], [25.0, 10.0]]),
+        a=np.array([[1.0, 2.0], [25.0, 10.0], [64.0, 16.0], [400.0, 40.0], [1.0, 2.0],
+                    [25.0, 10.0]]),
         eps=0.3,
     )
 
@@ -82,6 +83,7 @@ class Config:
     failure: bool = True  # partial rotor failure (eq 17)
     rotor_lag: bool = False  # first-order rotor lag (scenario 2)
     noise_every: int = 10  # Dryden noise sample time in steps (Ts = 0.01 s at dt = 1e-3)
+    checkpoint: bool = True  # rematerialise the time scans in reverse mode (memory ~√T)
 
     @property
     def n_steps(self) -> int:
@@ -129,7 +131,8 @@ def validate(cfg: Config, params: Params, gains: Gains, batched_params: bool = F
             raise ValueError(f"params.{name} must be finite, got {arr.tolist()}")
     for name in ("m", "g", "I", "la", "b", "kd", "V_min", "lag_pole", "z0"):
         if np.any(np.asarray(getattr(params, name)) <= 0):
-            raise ValueError(f"params.{name} must be positive, got {np.asarray(getattr(params, name)).tolist()}")
+            value = np.asarray(getattr(params, name)).tolist()
+            raise ValueError(f"params.{name} must be positive, got {value}")
     check_gains(gains)
 
 

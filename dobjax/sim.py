@@ -127,14 +127,16 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0):
         _, out = vector_field(k * dt, s, noise(k), k * dt, cfg, params, gains)
         return dict(t=k * dt, X=s.X, **out)
 
-    @jax.checkpoint
+    remat = jax.checkpoint if cfg.checkpoint else (lambda f: f)
+
+    @remat
     def block(carry, _):
         flight, acc = carry
         flight, _ = jax.lax.scan(step, flight, None, length=cfg.log_every)
         acc, y = update(acc, sample(flight[0], flight[1]))
         return (flight, acc), y
 
-    @jax.checkpoint
+    @remat
     def segment(carry, _):
         return jax.lax.scan(block, carry, None, length=seg)
 

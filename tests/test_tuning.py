@@ -1,10 +1,9 @@
-"""Tuning: gradients against finite differences, no NaN in the tuning box, resume, the cost parts."""
-
-import numpy as np
-import pytest
+"""Tuning: gradients vs finite differences, no NaN in the tuning box, resume, the cost parts."""
 
 import jax
 import jax.numpy as jnp
+import numpy as np
+import pytest
 
 from dobjax import scenarios
 from dobjax.sim import Trajectory
@@ -16,8 +15,8 @@ HORIZON = 1.5  # longer than constraints.T_SKIP, so the bound-condition path is 
 
 @pytest.fixture(scope="module")
 def problem():
-    """Exactly the problem `python -m tuning.optimize --horizon 1.5 --seeds 2 --tune-filters` builds,
-    so the resume test below reuses the compiled gradient."""
+    """Exactly what `python -m tuning.optimize --horizon 1.5 --seeds 2 --tune-filters` builds, so
+    the resume test below reuses the compiled gradient."""
     cfg, params, gains = scenarios.get("scenario1", horizon=HORIZON, dt=1e-3, disc="tanh")
     cc = cost.CostConfig()
     keys = optimize.seed_keys(0, 0, 2)

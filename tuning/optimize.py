@@ -43,7 +43,7 @@ def to_gains(theta: dict, base: Gains) -> Gains:
 
 
 def seed_keys(base_seed: int, start: int, count: int):
-    """Keys fold_in(PRNGKey(base_seed), i) for i in [start, start + count): disjoint index ranges."""
+    """Keys fold_in(PRNGKey(base_seed), i), i in [start, start + count): disjoint index ranges."""
     base = jax.random.PRNGKey(base_seed)
     return jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(start, start + count))
 
@@ -98,7 +98,8 @@ def load_checkpoint(path: Path, theta, opt_state, run_id: dict):
         leaves = [z[f"leaf{i}"] for i in range(len(z.files) - 1)]
     if meta["run"] != run_id:
         diff = sorted(k for k in run_id if meta["run"].get(k) != run_id[k])
-        raise ValueError(f"{path}: checkpoint is from a different run (differs in {', '.join(diff)})")
+        raise ValueError(f"{path}: checkpoint is from a different run (differs in "
+                         f"{', '.join(diff)})")
     treedef = jax.tree.structure((theta, opt_state))
     if treedef.num_leaves != len(leaves):
         raise ValueError(f"{path}: checkpoint does not match this optimizer state")
@@ -125,7 +126,8 @@ def _fmt(v):
 
 
 def report_table(paper: Gains, tuned: Gains, ev_p: dict, ev_t: dict) -> str:
-    rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n))) for n in ("k", "l", "Ld", "eps", "a")]
+    rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n)))
+            for n in ("k", "l", "Ld", "eps", "a")]
     rows += [
         ("held-out RMS mean [m]", f"{ev_p['rms_mean']:.4f}", f"{ev_t['rms_mean']:.4f}"),
         ("held-out RMS p95 [m]", f"{ev_p['rms_p95']:.4f}", f"{ev_t['rms_p95']:.4f}"),
@@ -152,13 +154,13 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--scenario", default="scenario1", help="scenario1 or scenario2")
     p.add_argument("--init", default="paper", help="starting gains: 'paper' or a gains YAML file")
     p.add_argument("--seeds", type=int, default=8, help="training Dryden seeds")
-    p.add_argument("--holdout", type=int, default=32, help="held-out seeds (disjoint from training)")
+    p.add_argument("--holdout", type=int, default=32, help="held-out seeds (disjoint from train)")
     p.add_argument("--seed", type=int, default=0, help="base seed: flight i uses fold_in(seed, i)")
     p.add_argument("--horizon", type=float, default=35.0, help="flight length [s]")
     p.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
     p.add_argument("--steps", type=int, default=30, help="optimizer steps")
     p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
-    p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax optimizer")
+    p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax method")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
     p.add_argument("--objective", default="mean", choices=("mean", "cvar"),
                    help="mean over seeds, or CVaR of the worst --alpha fraction")
@@ -178,7 +180,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     args = p.parse_args(argv)
     for name in ("seeds", "holdout", "steps", "checkpoint_every"):
         if getattr(args, name) < 1:
-            raise ValueError(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
+            flag = name.replace("_", "-")
+            raise ValueError(f"--{flag} must be at least 1, got {getattr(args, name)}")
     for name in ("lr", "clip", "alpha", "dt", "horizon"):
         if not getattr(args, name) > 0:
             raise ValueError(f"--{name} must be positive, got {getattr(args, name)}")
