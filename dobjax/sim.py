@@ -13,7 +13,8 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 
-from dobjax import controller, faults, model, wind
+from dobjax import controller, faults, wind
+from dobjax import model as dynamics
 from dobjax.controller import CtrlState
 from dobjax.params import Config, Gains, Params, validate
 
@@ -38,24 +39,30 @@ class Trajectory(NamedTuple):
     diverged: jnp.ndarray  # () bool: |φ| or |θ| > 1.4 rad or non-finite at some step
 
 
-def initial_state(cfg: Config, params: Params, gains: Gains) -> State:
+def initial_state(cfg: Config, params: Params, gains: Gains, model: Params) -> State:
     """Hover at z0, filters and compensators at rest, d̂(0) = 0, lag at the first command."""
     X0 = jnp.zeros(12).at[8].set(params.z0)
-    ctrl = controller.initial_state(X0, gains, params)
-    U0, _, _ = controller.control(X0, ctrl, gains, params, cfg)
+    ctrl = controller.initial_state(X0, gains, model)
+    U0, _, _ = controller.control(X0, ctrl, gains, model, cfg)
     lag0 = faults.apply_failure(U0, 0.0, params) if cfg.failure else U0
     return State(X0, ctrl, lag0, jnp.zeros(wind.N_DRYDEN))
 
 
-def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gains):
-    """Closed-loop derivative at time t with noise sample n (3,). Returns (Ṡ, outputs)."""
-    U, dctrl, dhat = controller.control(s.X, s.ctrl, gains, params, cfg)
+def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gains,
+                 model: Params):
+    """Closed-loop derivative at time t with noise sample n (3,). Returns (Ṡ, outputs).
+
+    `params` is the plant and its environment; `model` is what the controller and the DOB believe
+    (eq 26: m, g, I) and fly to (the set-point). d is the lumped disturbance of eq 23 with respect
+    to that model, so a model mismatch shows up in d, as unmodeled dynamics do.
+    """
+    U, dctrl, dhat = controller.control(s.X, s.ctrl, gains, model, cfg)
     U_body = faults.apply_failure(U, t_step, params) if cfg.failure else U
     if cfg.rotor_lag:
         dlag, U_body = faults.lag_rate(s.lag, U_body, params), s.lag
     else:
         dlag = jnp.zeros_like(s.lag)
-    v = s.X[model.VEL]
+    v = s.X[dynamics.VEL]
     v_wind = wind.mean_wind(t, params) if cfg.wind else jnp.zeros(3, dtype=v.dtype)
     if cfg.dryden:
         V = wind.smooth_speed(v - v_wind if cfg.airspeed_turbulence else v, params.V_min)
@@ -64,9 +71,9 @@ def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gai
     else:
         ddryden = jnp.zeros_like(s.dryden)
     windy = cfg.wind or cfg.dryden
-    force = wind.drag(v, v_wind, s.X[model.ANG], params) if windy else jnp.zeros(3, dtype=v.dtype)
-    Xdot = model.plant(s.X, U_body, force, params)
-    d = model.Bd_pinv(Xdot - model.f(s.X, U, params), params)
+    force = wind.drag(v, v_wind, s.X[dynamics.ANG], params) if windy else jnp.zeros(3, v.dtype)
+    Xdot = dynamics.plant(s.X, U_body, force, params)
+    d = dynamics.Bd_pinv(Xdot - dynamics.f(s.X, U, model), model)
     out = dict(U=U, U_applied=U_body, d=d, dhat=dhat, wind=v_wind)
     return State(Xdot, dctrl, dlag, ddryden), out
 
@@ -99,22 +106,25 @@ def _segment_length(n: int) -> int:
     return max(d for d in range(1, math.isqrt(n) + 1) if n % d == 0)
 
 
-def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0):
+def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_params=None):
     """Fly one flight, calling `acc, y = update(acc, sample)` at every logged sample.
 
+    `model_params` (default: `params`) is the controller's model of the plant: pass the nominal
+    Params there and perturbed ones as `params` to fly a plant–model mismatch.
     A sample is a dict (t, X, U, U_applied, d, dhat, wind) taken every `cfg.log_every` steps,
     t = 0 included. Time is two nested `lax.scan`s (segments of blocks of steps), each body under
     `jax.checkpoint`: reverse-mode memory grows like √T when `update` returns no y.
     Returns (acc, ys stacked over samples, diverged).
     """
     dt = cfg.dt
-    s0 = initial_state(cfg, params, gains)
+    model = params if model_params is None else model_params
+    s0 = initial_state(cfg, params, gains, model)
 
     def noise(k):
         return wind.noise(key, k, cfg.noise_every) if cfg.dryden else jnp.zeros(3)
 
     def field(k):
-        return lambda t, s: vector_field(t, s, noise(k), k * dt, cfg, params, gains)[0]
+        return lambda t, s: vector_field(t, s, noise(k), k * dt, cfg, params, gains, model)[0]
 
     def step(carry, _):
         s, k, alive = carry
@@ -124,7 +134,7 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0):
         return (_where(ok, s_new, s), k + 1, ok), None
 
     def sample(s, k):
-        _, out = vector_field(k * dt, s, noise(k), k * dt, cfg, params, gains)
+        _, out = vector_field(k * dt, s, noise(k), k * dt, cfg, params, gains, model)
         return dict(t=k * dt, X=s.X, **out)
 
     remat = jax.checkpoint if cfg.checkpoint else (lambda f: f)
@@ -150,29 +160,42 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0):
     return acc, ys, ~alive
 
 
-def rollout(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
+def rollout(cfg: Config, params: Params, gains: Gains, key, model_params=None) -> Trajectory:
     """One flight, traceable (no validation, no jit): the body of `simulate`."""
-    _, logs, diverged = fold(cfg, params, gains, key, lambda acc, smp: (acc, smp), ())
+    _, logs, diverged = fold(cfg, params, gains, key, lambda acc, smp: (acc, smp), (),
+                             model_params)
     return Trajectory(diverged=diverged, **logs)
 
 
 _rollout = jax.jit(rollout, static_argnums=0)
 
 
-def simulate(cfg: Config, params: Params, gains: Gains, key) -> Trajectory:
-    """One closed-loop flight, jitted. Inputs are validated first (one-line ValueError)."""
+def simulate(cfg: Config, params: Params, gains: Gains, key, model_params=None) -> Trajectory:
+    """One closed-loop flight, jitted. Inputs are validated first (one-line ValueError).
+
+    `model_params`: the controller's model, if it differs from the plant `params` (see `fold`).
+    """
     validate(cfg, params, gains)
-    return _rollout(cfg, params, gains, key)
+    if model_params is not None:
+        validate(cfg, model_params, gains)
+    return _rollout(cfg, params, gains, key, model_params)
 
 
-def _batched(cfg, params, gains, keys, params_axis):
-    return jax.vmap(rollout, in_axes=(None, params_axis, None, 0))(cfg, params, gains, keys)
+def _batched(cfg, params, gains, keys, params_axis, model_params):
+    return jax.vmap(rollout, in_axes=(None, params_axis, None, 0, None))(cfg, params, gains, keys,
+                                                                        model_params)
 
 
 _batched_jit = jax.jit(_batched, static_argnums=(0, 4))
 
 
-def simulate_batch(cfg: Config, params: Params, gains: Gains, keys, batched_params: bool = False):
-    """vmap over keys (B, …) and, with `batched_params`, over a Params with leading axis B."""
+def simulate_batch(cfg: Config, params: Params, gains: Gains, keys, batched_params: bool = False,
+                   model_params=None):
+    """vmap over keys (B, …) and, with `batched_params`, over a Params with leading axis B.
+
+    `model_params` (unbatched): the controller's model, e.g. the nominal Params (see `fold`).
+    """
     validate(cfg, params, gains, batched_params)
-    return _batched_jit(cfg, params, gains, keys, 0 if batched_params else None)
+    if model_params is not None:
+        validate(cfg, model_params, gains)
+    return _batched_jit(cfg, params, gains, keys, 0 if batched_params else None, model_params)

@@ -181,3 +181,20 @@ def test_scenario2_matches_the_independent_reference_trajectory():
         assert got.shape == want.shape, name
         err = np.abs(got - want).max()
         assert err < 1e-6, f"{name}: max |error| {err:.3e}"
+
+
+def test_model_mismatch_enters_the_lumped_disturbance():
+    """With the controller's model at the nominal mass and the plant heavier, the logged d_z at
+    t = 0 is m_model·(U1/m_plant − U1/m_model) (eq 23 with respect to the model), and passing the
+    plant itself as the model changes nothing."""
+    cfg, params, gains = scenarios.scenario1(horizon=0.5, wind=False, dryden=False, failure=False)
+    heavy = params._replace(m=2.6)
+    key = jax.random.PRNGKey(0)
+    mismatch = simulate(cfg, heavy, gains, key, model_params=params)
+    U1 = float(mismatch.U[0, 0])
+    expect = params.m * (U1 / heavy.m - U1 / params.m)
+    np.testing.assert_allclose(float(mismatch.d[0, 4]), expect, rtol=1e-12)
+    same = simulate(cfg, heavy, gains, key, model_params=heavy)
+    plain = simulate(cfg, heavy, gains, key)
+    np.testing.assert_array_equal(np.asarray(same.X), np.asarray(plain.X))
+    assert not np.allclose(np.asarray(mismatch.X), np.asarray(plain.X))

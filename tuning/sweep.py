@@ -28,9 +28,10 @@ carries: results agree to float64 rounding (~1e-15 relative over 2 s, tests/test
 ~1e-5 over 2 s in float32, not bitwise. Draws and turbulence are bitwise the same on any device
 count, and 2 processes x 1 device give the bitwise result of 1 process x 2 devices.
 
-Model uncertainty in m and I is *matched*: dobjax has one Params for the plant, the controller's
-model (eq 26) and the DOB, so these draws vary the airframe the controller is designed for, not
-a plant-model mismatch. C_d, λ, the onset, W6 and the lag pole act on the plant only.
+Model uncertainty is a plant–model *mismatch*: every draw (m, I, C_d, λ, the onset, W6, the lag
+pole) changes the plant only, while the controller and the DOB keep the nominal model of eq 26
+(`dobjax.fold(..., model_params=nominal)`); the mismatch enters the lumped disturbance d of eq 23,
+which the DOB has to estimate. The bound-condition margins use the nominal h_j.
 
 Multi-host: start the same command on every host with `--distributed` (coordinator from
 JAX_COORDINATOR_ADDRESS, Slurm or Open MPI, or --coordinator/--num-processes/--process-id); the
@@ -91,8 +92,10 @@ class Acc(NamedTuple):
     hmax: jnp.ndarray  # (3,) max ‖h_j e_j‖∞ after T_SKIP
 
 
-def flight_metrics(cfg: Config, params: Params, gains: Gains, key, settle: float) -> dict:
-    """Fly one flight and reduce it on the fly to the per-flight metrics (module docstring)."""
+def flight_metrics(cfg: Config, params: Params, gains: Gains, key, settle: float,
+                   model: Params) -> dict:
+    """Fly the plant `params` with a controller built on `model`, reduced on the fly to the
+    per-flight metrics (module docstring)."""
     half = 0.5 * cfg.dt * cfg.log_every  # t = k·dt is inexact in float32: half a sample early
 
     def update(acc: Acc, smp):
@@ -105,13 +108,13 @@ def flight_metrics(cfg: Config, params: Params, gains: Gains, key, settle: float
         mx = jnp.maximum(acc.mx, jnp.where(win, jnp.stack([jnp.sqrt(pos2), jnp.abs(epsi)]), 0.0))
         late = t >= T_SKIP  # as in tuning.constraints.scaled_errors
         dob = jnp.maximum(acc.dob, jnp.where(late, jnp.abs(smp["d"] - smp["dhat"]), 0.0))
-        h = scaled_errors(jnp.reshape(t, (1,)), smp["d"][None], smp["dhat"][None], params)
+        h = scaled_errors(jnp.reshape(t, (1,)), smp["d"][None], smp["dhat"][None], model)
         return Acc(acc.n + win, ss, mx, jnp.maximum(acc.tilt, jnp.max(jnp.abs(X[4:6]))), dob,
                    jnp.maximum(acc.hmax, h.max(axis=1))), ()
 
     z = jnp.zeros(())
     acc0 = Acc(z, jnp.zeros(4), jnp.zeros(2), z, jnp.zeros(6), jnp.zeros(3))
-    acc, _, diverged = fold(cfg, params, gains, key, update, acc0)
+    acc, _, diverged = fold(cfg, params, gains, key, update, acc0, model_params=model)
     rms = jnp.sqrt(acc.ss / acc.n)
     deg = 180.0 / jnp.pi
     out = dict(rms_pos_m=rms[0], max_pos_m=acc.mx[0], rms_xy_m=rms[1], rms_z_m=rms[2],
@@ -148,7 +151,7 @@ def _chunk_fn(cfg: Config, spec, settle: float, mesh: Mesh, batch: int):
     def one(i, seed, nominal, gains):
         kp, kt = flight_keys(seed, i)
         draws = uncertainty.sample(spec, kp, nominal)
-        return draws, flight_metrics(cfg, nominal._replace(**draws), gains, kt, settle)
+        return draws, flight_metrics(cfg, nominal._replace(**draws), gains, kt, settle, nominal)
 
     def shard(idx, seed, nominal, gains):
         return jax.lax.map(lambda i: one(i, seed, nominal, gains), idx, batch_size=batch)
