@@ -155,3 +155,37 @@ def test_diverging_flights_are_counted_not_nan():
     val, aux = jax.jit(cost.loss, static_argnums=(0, 1))(cfg, cc, params, gains, keys)
     assert np.isfinite(float(val)) and int(aux["n_diverged"]) == 2
     assert float(aux["objective"]) == cc.cap
+
+
+def _fake_vg(losses):
+    """A value_and_grad stand-in returning the given losses in turn, gradient 1 everywhere."""
+    calls = iter(losses)
+
+    def vg(theta, keys):
+        val = next(calls)
+        aux = dict(objective=val, penalty=0.0, rel_margin=jnp.zeros(3),
+                   n_diverged=jnp.asarray(0 if np.isfinite(val) else 2))
+        return (jnp.asarray(val), aux), jax.tree.map(jnp.ones_like, theta)
+
+    return vg
+
+
+def test_descent_step_backs_off_from_a_worse_point():
+    """Loss 1 → step; 0.5 → best, step; 5 (worse by > 10 %) → back to the best θ, half step; NaN
+    → back again, quarter step. The best θ is the one that scored 0.5."""
+    import optax
+
+    opt = optax.sgd(0.1)
+    theta = {"k": jnp.zeros(2)}
+    tree = (theta, opt.init(theta), theta)
+    meta = dict(step=0, history=[], best=None, scale=1.0)
+    vg = _fake_vg([1.0, 0.5, 5.0, float("nan")])
+    seen = []
+    for _ in range(4):
+        seen.append(np.asarray(tree[0]["k"]).copy())
+        tree, meta = optimize.descent_step(tree, meta, vg, opt.update, None)
+    assert [h["accepted"] for h in meta["history"]] == [True, True, False, False]
+    np.testing.assert_allclose(seen, [[0, 0], [-0.1, -0.1], [-0.2, -0.2], [-0.1, -0.1]])
+    np.testing.assert_allclose(tree[2]["k"], [-0.1, -0.1])  # best point
+    np.testing.assert_allclose(tree[0]["k"], [-0.1, -0.1])  # restarted from it
+    assert meta["scale"] == 0.25 and meta["best"]["loss"] == 0.5

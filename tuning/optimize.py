@@ -28,6 +28,7 @@ from tuning.io import cli_errors, write_atomic
 
 OPTIMIZERS = {"adam": optax.adam, "adamw": optax.adamw, "sgd": optax.sgd, "lion": optax.lion}
 TUNED = ("k", "l", "Ld", "eps")
+REJECT = 0.1  # a step from a point whose loss is > 10 % above the best seen is refused
 
 
 # ----------------------------------------------------------------------------- parametrisation
@@ -81,30 +82,29 @@ def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
 
 
 # ----------------------------------------------------------------------------- checkpoints
-def save_checkpoint(path: Path, step, theta, opt_state, history, run_id: dict) -> None:
-    leaves = jax.tree.leaves((theta, opt_state))
-    arrays = {f"leaf{i}": np.asarray(x) for i, x in enumerate(leaves)}
-    meta = json.dumps(dict(step=step, history=history, run=run_id))
+def save_checkpoint(path: Path, tree, meta: dict) -> None:
+    """The optimizer's pytree (decision variables, optimizer state, best point) and JSON meta."""
     import io
 
+    arrays = {f"leaf{i}": np.asarray(x) for i, x in enumerate(jax.tree.leaves(tree))}
     buf = io.BytesIO()
-    np.savez(buf, meta=np.array(meta), **arrays)
+    np.savez(buf, meta=np.array(json.dumps(meta)), **arrays)
     write_atomic(path, buf.getvalue())
 
 
-def load_checkpoint(path: Path, theta, opt_state, run_id: dict):
+def load_checkpoint(path: Path, like, run: dict):
+    """(tree shaped like `like`, meta) from `save_checkpoint`, refused if from another run."""
     with np.load(path) as z:
         meta = json.loads(str(z["meta"]))
         leaves = [z[f"leaf{i}"] for i in range(len(z.files) - 1)]
-    if meta["run"] != run_id:
-        diff = sorted(k for k in run_id if meta["run"].get(k) != run_id[k])
+    if meta["run"] != run:
+        diff = sorted(k for k in run if meta["run"].get(k) != run[k])
         raise ValueError(f"{path}: checkpoint is from a different run (differs in "
                          f"{', '.join(diff)})")
-    treedef = jax.tree.structure((theta, opt_state))
+    treedef = jax.tree.structure(like)
     if treedef.num_leaves != len(leaves):
         raise ValueError(f"{path}: checkpoint does not match this optimizer state")
-    theta, opt_state = jax.tree.unflatten(treedef, [jnp.asarray(x) for x in leaves])
-    return meta["step"], theta, opt_state, meta["history"]
+    return jax.tree.unflatten(treedef, [jnp.asarray(x) for x in leaves]), meta
 
 
 # ----------------------------------------------------------------------------- reporting
@@ -188,6 +188,36 @@ def parse_args(argv=None) -> argparse.Namespace:
     return args
 
 
+def descent_step(tree, meta: dict, vg, update, keys):
+    """One safeguarded descent step: evaluate at θ, then step or back off.
+
+    A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
+    and no more flights diverged there than at the best point; otherwise θ goes back to the best
+    point and the step length is halved (`scale`). A NaN gradient is never stepped on.
+    """
+    theta, opt_state, best_theta = tree
+    (val, aux), grad = vg(theta, keys)
+    val, n_div = float(val), int(aux["n_diverged"])
+    finite = np.isfinite(val) and all(bool(jnp.all(jnp.isfinite(g)))
+                                      for g in jax.tree.leaves(grad))
+    best = meta["best"]
+    ok = finite and (best is None
+                     or (val <= (1 + REJECT) * best["loss"] and n_div <= best["n_div"]))
+    meta["history"].append(dict(
+        step=meta["step"], loss=val, objective=float(aux["objective"]),
+        penalty=float(aux["penalty"]), rel_margin=[float(x) for x in aux["rel_margin"]],
+        n_diverged=n_div, accepted=ok, scale=meta["scale"],
+        theta={k: np.asarray(v).tolist() for k, v in theta.items()}))
+    if not ok:
+        meta["scale"] *= 0.5
+        return (best_theta, opt_state, best_theta), meta
+    if best is None or val < best["loss"]:
+        meta["best"], best_theta = dict(loss=val, n_div=n_div), theta
+    updates, opt_state = update(grad, opt_state, theta)
+    updates = jax.tree.map(lambda u: meta["scale"] * u, updates)
+    return (optax.apply_updates(theta, updates), opt_state, best_theta), meta
+
+
 def run_id(args) -> dict:
     """What a checkpoint must agree on to be resumed."""
     keep = ("scenario", "init", "seeds", "seed", "horizon", "dt", "lr", "optimizer", "clip",
@@ -210,36 +240,29 @@ def main(argv=None) -> dict:
 
     theta = to_theta(base, args.tune_filters)
     opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
-    opt_state = opt.init(theta)
-    step0, history = 0, []
+    tree = (theta, opt.init(theta), theta)  # decision variables, optimizer state, best point
+    meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
     if args.resume:
         if not ckpt.exists():
             raise ValueError(f"--resume: no checkpoint {ckpt}")
-        step0, theta, opt_state, history = load_checkpoint(ckpt, theta, opt_state, run_id(args))
+        tree, meta = load_checkpoint(ckpt, tree, run_id(args))
     vg = make_value_and_grad(cfg, cc, params, base, args.mode)
     update = jax.jit(opt.update)
 
     from tqdm import tqdm
 
-    bar = tqdm(range(step0, args.steps), initial=step0, total=args.steps, desc="tuning",
-               disable=args.no_progress, file=sys.stderr)
+    bar = tqdm(range(meta["step"], args.steps), initial=meta["step"], total=args.steps,
+               desc="tuning", disable=args.no_progress, file=sys.stderr)
     t0 = time.perf_counter()
     for step in bar:
-        (val, aux), grad = vg(theta, train)
-        finite = all(bool(jnp.all(jnp.isfinite(g))) for g in jax.tree.leaves(grad))
-        if not finite:  # never step on a NaN: count it and skip the update
-            grad = jax.tree.map(jnp.zeros_like, grad)
-        history.append(dict(step=step, loss=float(val), objective=float(aux["objective"]),
-                            penalty=float(aux["penalty"]),
-                            rel_margin=[float(x) for x in aux["rel_margin"]],
-                            n_diverged=int(aux["n_diverged"]), finite_grad=finite,
-                            theta={k: np.asarray(v).tolist() for k, v in theta.items()}))
-        bar.set_postfix(cost=f"{float(aux['objective']):.4g}", pen=f"{float(aux['penalty']):.2g}",
-                        margin=_fmt(aux["rel_margin"]))
-        updates, opt_state = update(grad, opt_state, theta)
-        theta = optax.apply_updates(theta, updates)
+        tree, meta = descent_step(tree, meta, vg, update, train)
+        h = meta["history"][-1]
+        bar.set_postfix(cost=f"{h['objective']:.4g}", pen=f"{h['penalty']:.2g}",
+                        margin=_fmt(h["rel_margin"]), scale=f"{meta['scale']:.2g}")
+        meta["step"] = step + 1
         if (step + 1) % args.checkpoint_every == 0 or step + 1 == args.steps:
-            save_checkpoint(ckpt, step + 1, theta, opt_state, history, run_id(args))
+            save_checkpoint(ckpt, tree, meta)
+    theta, history = tree[2], meta["history"]  # the best point evaluated
     wall = time.perf_counter() - t0
 
     tuned = jax.tree.map(np.asarray, to_gains(theta, base))
