@@ -9,6 +9,7 @@ import jax
 import numpy as np
 
 from dobjax import scenarios, simulate, simulate_batch
+from dobjax.params import Params
 
 
 def tree_allclose(a, b, rtol: float = 1e-7, atol: float = 0.0) -> bool:
@@ -85,3 +86,13 @@ def time_to_enter(t, err, band: float) -> float:
     if outside[-1] == len(t) - 1:
         return math.inf
     return float(t[outside[-1] + 1])
+
+
+def eq17_by_hand(lam, la=Params().la, b=Params().b, d=Params().kd):
+    """Eq (17) exactly as printed (d = rotor drag coefficient, `kd` in Params)."""
+    return np.array([
+        [(3 + lam) / 4, 0, (1 - lam) / (2 * la), (b - b * lam) / (4 * d)],
+        [0, 1, 0, 0],
+        [(la - la * lam) / 4, 0, (1 + lam) / 2, b * la * (-1 + lam) / (4 * d)],
+        [(d - d * lam) / (4 * b), 0, d * (-1 + lam) / (2 * b * la), (3 + lam) / 4],
+    ])

@@ -3,21 +3,12 @@
 import jax.numpy as jnp
 import numpy as np
 import pytest
+from helpers import eq17_by_hand
 
 from dobjax import faults
 from dobjax.params import Params
 
 P = Params()
-
-
-def eq17_by_hand(lam, la=P.la, b=P.b, d=P.kd):
-    """Eq (17) exactly as printed (d = rotor drag coefficient, `kd` in Params)."""
-    return np.array([
-        [(3 + lam) / 4, 0, (1 - lam) / (2 * la), (b - b * lam) / (4 * d)],
-        [0, 1, 0, 0],
-        [(la - la * lam) / 4, 0, (1 + lam) / 2, b * la * (-1 + lam) / (4 * d)],
-        [(d - d * lam) / (4 * b), 0, d * (-1 + lam) / (2 * b * la), (3 + lam) / 4],
-    ])
 
 
 def mixer_by_hand(la=P.la, b=P.b, d=P.kd):

@@ -7,22 +7,13 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from helpers import batch_flights, flight, tree_allclose, tree_max_abs_diff
+from helpers import batch_flights, eq17_by_hand, flight, tree_allclose, tree_max_abs_diff
 
 from dobjax import scenarios, sim, simulate, simulate_batch, wind
 from dobjax.params import Params
 
 P = Params()
 TRUTH = Path(__file__).parents[2] / "shared" / "truth" / "scenario2_paper.npz"
-
-
-def eq17_by_hand(lam, la=P.la, b=P.b, d=P.kd):
-    return np.array([
-        [(3 + lam) / 4, 0, (1 - lam) / (2 * la), (b - b * lam) / (4 * d)],
-        [0, 1, 0, 0],
-        [(la - la * lam) / 4, 0, (1 + lam) / 2, b * la * (-1 + lam) / (4 * d)],
-        [(d - d * lam) / (4 * b), 0, d * (-1 + lam) / (2 * b * la), (3 + lam) / 4],
-    ])
 
 
 # ---------------------------------------------------------------- the integrator

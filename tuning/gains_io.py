@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 
 from dobjax.params import GAIN_SHAPES, Gains, check_gains, paper_gains
-from tuning.io import write_atomic
+from tuning.io import read_yaml, write_atomic
 
 KEYS = tuple(GAIN_SHAPES) + ("provenance",)
 
@@ -59,14 +59,7 @@ def save_gains(path, gains: Gains, provenance: dict | None = None) -> None:
 def load_gains(path) -> Gains:
     """Read and validate a gains YAML file; raise GainsError (one line) naming the field."""
     path = Path(path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise GainsError(f"{path}: cannot read ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        where = getattr(exc, "problem_mark", None)
-        line = f" at line {where.line + 1}" if where is not None else ""
-        raise GainsError(f"{path}: not valid YAML{line}") from None
+    doc = read_yaml(path, GainsError)
     if not isinstance(doc, dict):
         raise GainsError(f"{path}: expected a mapping of gains, got {type(doc).__name__}")
     unknown = sorted(set(doc) - set(KEYS))

@@ -32,6 +32,21 @@ def write_atomic(path, data: str | bytes) -> None:
         raise
 
 
+def read_yaml(path, error: type[ValueError]):
+    """Parse a YAML file; unreadable or malformed → `error` with one line naming the file."""
+    import yaml
+
+    path = Path(path)
+    try:
+        return yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise error(f"{path}: cannot read ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f" at line {mark.line + 1}" if mark is not None else ""
+        raise error(f"{path}: not valid YAML{line}") from None
+
+
 def cli_errors(main):
     """Run `main()`; a ValueError / OSError becomes `error: …` on one line and exit status 2."""
     try:

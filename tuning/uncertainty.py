@@ -20,14 +20,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-from pathlib import Path
 
 import jax
 import jax.numpy as jnp
 import numpy as np
-import yaml
 
 from dobjax.params import Config, Params
+from tuning.io import read_yaml
 
 # Sweepable fields, in the (fixed) order that names their random streams, and their domains.
 PARAMS = ("m", "I", "Cd", "lam", "t_fail", "W6", "lag_pole")
@@ -141,16 +140,7 @@ def parse_mapping(doc, where: str) -> dict:
 
 def load_spec(path) -> dict:
     """{name: Dist} from a YAML file; SpecError (one line) if unreadable or malformed."""
-    path = Path(path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise SpecError(f"{path}: cannot read ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f" at line {mark.line + 1}" if mark is not None else ""
-        raise SpecError(f"{path}: not valid YAML{line}") from None
-    return parse_mapping(doc, str(path))
+    return parse_mapping(read_yaml(path, SpecError), str(path))
 
 
 def apply_overrides(entries: dict, overrides) -> dict:
