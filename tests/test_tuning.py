@@ -65,15 +65,19 @@ def test_no_nan_gradient_in_tuning_box(problem):
     """100 random gain draws, log-uniform within ×/÷ 3 of the paper's (ε in [0.1, 1], L_d in
     [1, 40]): the reverse-mode gradient is finite for each."""
     cfg, cc, params, gains, keys, theta = problem
-    vg = optimize.make_value_and_grad(cfg, cc, params, gains, "reverse")
     rng = np.random.default_rng(0)
-    for _ in range(100):
-        draw = {n: v + rng.uniform(-np.log(3), np.log(3), v.shape) for n, v in theta.items()}
-        draw["Ld"] = jnp.asarray(rng.uniform(np.log(1.0), np.log(40.0), 6))
-        draw["eps"] = jnp.asarray(rng.uniform(np.log(0.1), np.log(1.0)))
-        (val, _), grad = vg(draw, keys)
-        assert np.isfinite(float(val))
-        assert all(np.all(np.isfinite(g)) for g in jax.tree.leaves(grad)), draw
+    n = 100
+    draws = {name: np.asarray(v) + rng.uniform(-np.log(3), np.log(3), (n,) + v.shape)
+             for name, v in theta.items()}
+    draws["Ld"] = jnp.asarray(rng.uniform(np.log(1.0), np.log(40.0), (n, 6)))
+    draws["eps"] = jnp.asarray(rng.uniform(np.log(0.1), np.log(1.0), n))
+    grad_of = jax.value_and_grad(optimize._loss, has_aux=True)
+    all_draws = jax.jit(jax.vmap(lambda th: grad_of(th, keys[:1], cfg, cc, params, gains)))
+    (val, aux), grad = all_draws(draws)
+    assert np.all(np.isfinite(val))
+    for name, g in grad.items():
+        bad = ~np.all(np.isfinite(np.asarray(g).reshape(n, -1)), axis=1)
+        assert not bad.any(), f"NaN gradient w.r.t. {name} at draws {np.flatnonzero(bad)}"
 
 
 def _argv(out, steps, *extra):
@@ -148,13 +152,14 @@ def test_bound_margins_by_hand():
 
 
 def test_diverging_flights_are_counted_not_nan():
-    """The baseline at L_d = 4 diverges in scenario 2 (paper §4): the loss stays finite."""
+    """The baseline at L_d = 4 diverges in scenario 2 (paper §4): the loss stays finite (l = 0
+    there: no bound-condition penalty, and no 0/0 in its log-sum-exp)."""
     cfg, params, gains = scenarios.scenario2("baseline", Ld=[4.0] * 6, horizon=4.0, disc="tanh")
     cc = cost.CostConfig()
     keys = optimize.seed_keys(0, 0, 2)
     val, aux = jax.jit(cost.loss, static_argnums=(0, 1))(cfg, cc, params, gains, keys)
     assert np.isfinite(float(val)) and int(aux["n_diverged"]) == 2
-    assert float(aux["objective"]) == cc.cap
+    assert float(aux["objective"]) == cc.cap and float(aux["penalty"]) == 0.0
 
 
 def _fake_vg(losses):

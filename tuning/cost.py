@@ -92,9 +92,14 @@ def _update(cc: CostConfig, params: Params, tau):
     return update
 
 
+def _temperature(cc: CostConfig, gains: Gains):
+    """τ_j = rel · l_j (3,), held constant; floored so that l_j = 0 (the baseline) stays finite."""
+    return jax.lax.stop_gradient(cc.rel_temperature * jnp.maximum(jnp.asarray(gains.l), 1e-6))
+
+
 def flight_stats(cfg: Config, cc: CostConfig, params: Params, gains: Gains, key):
     """One flight reduced to (FlightStats, diverged)."""
-    tau = jax.lax.stop_gradient(cc.rel_temperature * jnp.asarray(gains.l))
+    tau = _temperature(cc, gains)
     acc0 = _stats0(jnp.zeros(()).dtype)
     stats, _, diverged = fold(cfg, params, gains, key, _update(cc, params, tau), acc0)
     return stats, diverged
@@ -123,7 +128,7 @@ def smooth_dob_bounds(stats: FlightStats, tau):
 
 def bound_penalty(cc: CostConfig, gains: Gains, smooth_max):
     """Squared hinge on the relative margins r_j = 1 − smoothmax_j / l_j, required ≥ δ."""
-    r = 1.0 - smooth_max / gains.l
+    r = 1.0 - smooth_max / jnp.maximum(gains.l, 1e-6)
     return cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2), r
 
 
@@ -135,9 +140,10 @@ def loss(cfg: Config, cc: CostConfig, params: Params, gains: Gains, keys):
     """Scalar training loss and a dict of diagnostics."""
     stats, diverged = batch_stats(cfg, cc, params, gains, keys)
     J = flight_cost(cc, stats, diverged)
-    tau = jax.lax.stop_gradient(cc.rel_temperature * jnp.asarray(gains.l))
-    smax = smooth_dob_bounds(stats, tau)
+    smax = smooth_dob_bounds(stats, _temperature(cc, gains))
     pen, r = bound_penalty(cc, gains, smax)
+    if cfg.controller == "baseline":  # ref. [32] has no discontinuous terms: no (49, 65, 80)
+        pen = jnp.zeros_like(pen)
     obj = aggregate(cc, J)
     aux = dict(objective=obj, penalty=pen, rel_margin=r, n_diverged=jnp.sum(diverged),
                rms=jnp.sqrt(stats.sse_pos / stats.n), J=J)
