@@ -62,17 +62,37 @@ def row(horizon: float, seeds: int, repeat: int) -> dict:
     return r
 
 
+def memory_table(horizons, seeds: int) -> None:
+    """Reverse-mode XLA temp memory against horizon, with and without checkpointing."""
+    print(f"reverse mode, {seeds} seeds: XLA temp memory [MB] (compiled, not run)")
+    print(f"{'T [s]':>6} {'checkpointed':>12} {'plain':>10} {'plain/ckpt':>10}")
+    mem = []
+    for h in horizons:
+        row = []
+        for ckpt in (True, False):
+            cfg, cc, params, gains, theta, keys = problem(h, seeds, checkpoint=ckpt)
+            row.append(temp_mb(compiled(optimize._reverse, theta, keys, cfg, cc, params, gains)))
+        mem.append(row[0])
+        print(f"{h:6g} {row[0]:12.2f} {row[1]:10.1f} {row[1] / row[0]:10.0f}", flush=True)
+    slope = np.polyfit(np.log(horizons), np.log(mem), 1)[0]
+    print(f"checkpointed memory ∝ T^{slope:.2f} (√T: 0.50; storing every step: 1.00)")
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--horizons", type=float, nargs="+", default=[5, 10, 20, 50])
     ap.add_argument("--seeds", type=int, nargs="+", default=[16, 64, 256])
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per entry (best kept)")
+    ap.add_argument("--memory-only", action="store_true",
+                    help="only compile reverse mode and print its memory against horizon")
     ap.add_argument("--grid", action="store_true",
                     help="every (horizon, seeds) pair; default: horizons at the first seed count, "
                          "seed counts at the first horizon")
     args = ap.parse_args(argv)
     print(f"machine: {platform.platform()}, {os.cpu_count()} CPUs, jax {jax.__version__}, "
           f"backend {jax.default_backend()}, dtype float32")
+    if args.memory_only:
+        return memory_table(args.horizons, args.seeds[0])
     pairs = ([(h, s) for h in args.horizons for s in args.seeds] if args.grid else
              [(h, args.seeds[0]) for h in args.horizons] +
              [(args.horizons[0], s) for s in args.seeds[1:]])
