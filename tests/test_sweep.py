@@ -135,7 +135,8 @@ def test_two_processes_under_jax_distributed(runs, tmp_path):
 
 
 def test_metrics_match_a_stored_trajectory(runs):
-    """The on-the-fly reductions against NumPy on `dobjax.simulate`'s full trajectory."""
+    """The on-the-fly reductions against NumPy on `dobjax.simulate`'s full trajectory of the same
+    perturbed plant flown by a controller on the nominal model."""
     row = _rows(runs["a"])[0]
     cfg, nominal, gains = scenarios.get("scenario1", horizon=HORIZON)
     draws = {"m": float(row["m"]), "lam": float(row["lam"]), "t_fail": float(row["t_fail"]),
@@ -143,7 +144,8 @@ def test_metrics_match_a_stored_trajectory(runs):
     for f in ("I", "Cd"):
         draws[f] = np.array([float(row[f"{f}_{ax}"]) for ax in "xyz"])
     params = nominal._replace(**draws)
-    traj = jax.tree.map(np.asarray, dobjax.simulate(cfg, params, gains, sweep.flight_keys(0, 0)[1]))
+    key = sweep.flight_keys(0, 0)[1]
+    traj = jax.tree.map(np.asarray, dobjax.simulate(cfg, params, gains, key, model_params=nominal))
     win = traj.t >= SETTLE - 1e-9
     e = np.stack([params.x1d[0] - traj.X[:, 0], params.x1d[1] - traj.X[:, 1],
                   params.x5d[0] - traj.X[:, 8]], axis=1)[win]
@@ -157,7 +159,7 @@ def test_metrics_match_a_stored_trajectory(runs):
         "max_tilt_deg": np.degrees(np.max(np.abs(traj.X[:, 4:6]))),
         "dob_dz_N": np.max(np.abs(traj.d - traj.dhat)[late, 4]),
     }
-    margins = np.asarray(bound_margins(traj, gains, params))
+    margins = np.asarray(bound_margins(traj, gains, nominal))
     expect.update(zip(sweep.MARGIN_COLS, margins, strict=True))
     for name, value in expect.items():
         assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-12), name
