@@ -158,7 +158,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--seed", type=int, default=0, help="base seed: flight i uses fold_in(seed, i)")
     p.add_argument("--horizon", type=float, default=35.0, help="flight length [s]")
     p.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
-    p.add_argument("--steps", type=int, default=30, help="optimizer steps")
+    p.add_argument("--steps", type=int, default=20, help="optimizer steps")
     p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
     p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax method")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
