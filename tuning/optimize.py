@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import io
 import json
 import sys
 import time
@@ -84,8 +85,6 @@ def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
 # ----------------------------------------------------------------------------- checkpoints
 def save_checkpoint(path: Path, tree, meta: dict) -> None:
     """The optimizer's pytree (decision variables, optimizer state, best point) and JSON meta."""
-    import io
-
     arrays = {f"leaf{i}": np.asarray(x) for i, x in enumerate(jax.tree.leaves(tree))}
     buf = io.BytesIO()
     np.savez(buf, meta=np.array(json.dumps(meta)), **arrays)
