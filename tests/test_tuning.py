@@ -147,8 +147,26 @@ def test_bound_margins_by_hand():
     expect = gains.l - np.array([1.8 / m, max(0.01 / Ix, 0.02 / Iy), max(1.0 / m, 0.05 / Iz)])
     got = constraints.bound_margins(_hand_traj(), gains, params)
     np.testing.assert_allclose(got, expect, rtol=1e-12)
-    smooth = constraints.smooth_bound_margins(_hand_traj(), gains, params, rel_temperature=1e-3)
-    assert np.all(smooth <= got) and np.all(got - smooth < 1e-3 * got.max() * np.log(12) + 1e-9)
+    rel = 1e-3
+    smooth = _online_smooth_margins(_hand_traj(), gains, params, rel)
+    assert np.all(smooth <= got) and np.all(got - smooth < rel * gains.l * np.log(12) + 1e-9)
+
+
+def _online_smooth_margins(traj, gains, params, rel):
+    """The tuner's log-sum-exp margins: each sample through `cost._update`, flights combined."""
+    cc = cost.CostConfig(rel_temperature=rel)
+    tau = cost._temperature(cc, gains)
+    update = cost._update(cc, params, tau)
+    X = jnp.zeros(12)
+    flights = []
+    for f in range(traj.d.shape[0]):
+        acc = cost._stats0(jnp.float64)
+        for i in range(traj.d.shape[1]):
+            smp = dict(t=traj.t[f, i], X=X, U=jnp.zeros(4), d=traj.d[f, i], dhat=traj.dhat[f, i])
+            acc, _ = update(acc, smp)
+        flights.append(acc)
+    stats = jax.tree.map(lambda *leaves: jnp.stack(leaves), *flights)
+    return np.asarray(gains.l - cost.smooth_dob_bounds(stats, tau))
 
 
 def test_diverging_flights_are_counted_not_nan():

@@ -5,13 +5,12 @@ measured maximum over time and over every flight given (DESIGN.md §6). The firs
 are left out: d̂(0) = 0 while d(0) ≠ 0 makes the first instants an observer start-up transient,
 not an estimation error the discontinuous terms are meant to dominate.
 
-`bound_margins` is the exact margin (for reports); `smooth_bound_margins` replaces the maxima by a
-log-sum-exp (≥ the max, within τ log N of it) so a gradient reaches every step near the maximum.
+`bound_margins` is the exact margin (for reports). The tuner's differentiable version, a log-sum-exp
+accumulated inside the flight, is `tuning.cost.smooth_dob_bounds`.
 """
 
 from __future__ import annotations
 
-import jax
 import jax.numpy as jnp
 
 from dobjax import model
@@ -41,17 +40,3 @@ def bound_margins(traj, gains: Gains, params: Params):
     """l_j − ‖h_j e_j,max‖∞ (3,) over all flights in `traj` (batched or not)."""
     e = scaled_errors(_times(traj), traj.d, traj.dhat, params)
     return jnp.asarray(gains.l) - e.max(axis=1)
-
-
-def smooth_max(x, rel_temperature: float):
-    """τ log Σ exp(x / τ) along the last axis, τ = rel_temperature · max(x) (held constant)."""
-    top = jax.lax.stop_gradient(x.max(axis=-1, keepdims=True))
-    tau = rel_temperature * top + 1e-12
-    return (top + tau * jnp.log(jnp.sum(jnp.exp((x - top) / tau), axis=-1, keepdims=True)))[..., 0]
-
-
-def smooth_bound_margins(traj, gains: Gains, params: Params, rel_temperature: float = 0.005,
-                         safety: float = 0.0):
-    """l_j − (1 + δ) smoothmax ‖h_j e_j‖ (3,): differentiable in the gains through e and l."""
-    e = scaled_errors(_times(traj), traj.d, traj.dhat, params)
-    return gains.l - (1.0 + safety) * smooth_max(e, rel_temperature)
