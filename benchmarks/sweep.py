@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     import jax
 
     from dobjax import scenarios
-    from tuning import sweep, uncertainty
+    from tuning import montecarlo, sweep, uncertainty
 
     cfg, nominal, gains = scenarios.get(args.scenario, horizon=args.horizon)
     spec, _ = uncertainty.active(uncertainty.load_spec(sweep.DEFAULT_SPEC), cfg)
@@ -51,13 +51,13 @@ def main(argv=None) -> int:
     print(f"{'devices':>7} {'batch':>5} {'chunk':>5} {'compile_s':>9} {'run_s':>7} "
           f"{'flights/s':>9} {'sim-s/s':>8}")
     for devices, batch, chunk in _grid(args.max_devices):
-        mesh = sweep.make_mesh(devices)
+        mesh = montecarlo.make_mesh(devices)
         kw = dict(chunk=chunk, batch=batch, settle=settle, mesh=mesh)
         t0 = time.perf_counter()
-        sweep.run(cfg, nominal, {"paper": gains}, spec, chunk, seed=1, **kw)
+        montecarlo.run(cfg, nominal, {"paper": gains}, spec, chunk, seed=1, **kw)
         compile_s = time.perf_counter() - t0
         t0 = time.perf_counter()
-        sweep.run(cfg, nominal, {"paper": gains}, spec, args.flights, seed=2, **kw)
+        montecarlo.run(cfg, nominal, {"paper": gains}, spec, args.flights, seed=2, **kw)
         run_s = time.perf_counter() - t0
         rate = args.flights / run_s
         print(f"{devices:>7} {batch:>5} {chunk:>5} {compile_s:>9.1f} {run_s:>7.2f} "

@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -15,7 +16,7 @@ import pytest
 
 import dobjax
 from dobjax import scenarios
-from tuning import sweep, uncertainty
+from tuning import flight_metrics, montecarlo, stats, sweep, sweep_io, uncertainty
 from tuning.constraints import bound_margins
 from tuning.gains_io import save_gains
 from tuning.io import cli_errors
@@ -58,7 +59,8 @@ def test_chunk_size_does_not_change_any_flight(runs):
 def test_outputs(runs):
     rows = _rows(runs["a"])
     assert len(rows) == 2 * N and {r["gains"] for r in rows} == {"paper", "baseline_gains"}
-    assert set(sweep.METRICS) <= set(rows[0]) and {"m", "I_x", "Cd_z", "lam", "W6"} <= set(rows[0])
+    assert set(flight_metrics.METRICS) <= set(rows[0])
+    assert {"m", "I_x", "Cd_z", "lam", "W6"} <= set(rows[0])
     summary = json.loads((runs["a"] / "summary.json").read_text())
     assert summary["inactive"] == ["lag_pole"]  # no rotor lag in scenario 1
     paper = summary["gains"]["paper"]
@@ -72,9 +74,9 @@ def test_outputs(runs):
 
 def test_flights_csv_round_trip(runs):
     text = (runs["a"] / "flights.csv").read_text()
-    result = sweep.read_flights(runs["a"] / "flights.csv")
+    result = sweep_io.read_flights(runs["a"] / "flights.csv")
     spec = tuple((p, None) for p in uncertainty.PARAMS if p in result.draws)
-    assert sweep.flights_csv(result, spec) == text
+    assert sweep_io.flights_csv(result, spec) == text
 
 
 def test_sharded_over_four_devices_equals_unsharded(runs, tmp_path):
@@ -104,8 +106,8 @@ def _assert_same_flights(one, other):
         uncertainty.active(uncertainty.load_spec(sweep.DEFAULT_SPEC), dobjax.Config())[0])]
     for r1, r2 in zip(one, other, strict=True):
         assert [r1[c] for c in exact] == [r2[c] for c in exact]
-        a = np.array([float(r1[c]) for c in sweep.METRICS])
-        b = np.array([float(r2[c]) for c in sweep.METRICS])
+        a = np.array([float(r1[c]) for c in flight_metrics.METRICS])
+        b = np.array([float(r2[c]) for c in flight_metrics.METRICS])
         np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-12)
 
 
@@ -144,7 +146,7 @@ def test_metrics_match_a_stored_trajectory(runs):
     for f in ("I", "Cd"):
         draws[f] = np.array([float(row[f"{f}_{ax}"]) for ax in "xyz"])
     params = nominal._replace(**draws)
-    key = sweep.flight_keys(0, 0)[1]
+    key = montecarlo.flight_keys(0, 0)[1]
     traj = jax.tree.map(np.asarray, dobjax.simulate(cfg, params, gains, key, model_params=nominal))
     win = traj.t >= SETTLE - 1e-9
     e = np.stack([params.x1d[0] - traj.X[:, 0], params.x1d[1] - traj.X[:, 1],
@@ -160,7 +162,7 @@ def test_metrics_match_a_stored_trajectory(runs):
         "dob_dz_N": np.max(np.abs(traj.d - traj.dhat)[late, 4]),
     }
     margins = np.asarray(bound_margins(traj, gains, nominal))
-    expect.update(zip(sweep.MARGIN_COLS, margins, strict=True))
+    expect.update(zip(flight_metrics.MARGIN_COLS, margins, strict=True))
     for name, value in expect.items():
         assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-12), name
 
@@ -249,20 +251,30 @@ def test_cli_overrides():
 
 
 @pytest.mark.parametrize("k, n", [(0, 10), (1, 10), (5, 10), (3, 4096), (4096, 4096)])
-def test_wilson_interval_against_scipy(k, n):
-    stats = pytest.importorskip("scipy.stats")
-    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    assert sweep.wilson_interval(k, n) == pytest.approx((ci.low, ci.high), abs=1e-12)
+def test_wilson_interval_inverts_the_score_test(k, n):
+    """The Wilson interval is {p : |k/n − p| ≤ z √(p(1 − p)/n)}: both ends are roots of
+    (k/n − p)² = z² p(1 − p)/n, points just inside pass the test and points just outside fail."""
+    z = statistics.NormalDist().inv_cdf(0.975)
+
+    def excess(p):  # > 0: the score test rejects p
+        return (k / n - p) ** 2 - z * z * p * (1 - p) / n
+
+    lo, hi = stats.wilson_interval(k, n)
+    assert 0 <= lo < k / n < hi <= 1 or (k in (0, n) and lo <= k / n <= hi)
+    for end, inward in ((lo, 1), (hi, -1)):
+        assert excess(end) == pytest.approx(0, abs=1e-15)
+        if 0 < end < 1:
+            assert excess(end + inward * 1e-6) < 0 < excess(end - inward * 1e-6)
 
 
 def test_wilson_interval_by_hand():
     z2 = 1.959963984540054**2
-    assert sweep.wilson_interval(0, 10) == pytest.approx((0.0, z2 / (10 + z2)))  # 0.2775
-    assert sweep.wilson_interval(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
+    assert stats.wilson_interval(0, 10) == pytest.approx((0.0, z2 / (10 + z2)))  # 0.2775
+    assert stats.wilson_interval(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
 
 
 def test_describe_by_hand():
-    s = sweep.describe(np.arange(1, 101))
+    s = stats.describe(np.arange(1, 101))
     assert s == pytest.approx(dict(mean=50.5, std=math.sqrt((100**2 - 1) / 12), min=1, p50=50.5,
                                    p95=95.05, p99=99.01, max=100))
-    assert sweep.describe(np.array([])) is None
+    assert stats.describe(np.array([])) is None
