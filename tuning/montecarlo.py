@@ -30,6 +30,13 @@ def flight_keys(seed, i):
     return jax.random.fold_in(k, 0), jax.random.fold_in(k, 1)
 
 
+def flight_inputs(spec, seed, i, nominal: Params):
+    """(draws, plant, turbulence key) of flight i: the plant is `nominal` with the draws."""
+    kp, kt = flight_keys(seed, i)
+    draws = uncertainty.sample(spec, kp, nominal)
+    return draws, nominal._replace(**draws), kt
+
+
 def make_mesh(n_devices: int | None = None) -> Mesh:
     """A 1-D mesh ('batch') over the first n_devices of jax.devices() (all hosts' devices)."""
     devices = jax.devices()
@@ -49,9 +56,8 @@ def _chunk_fn(cfg: Config, spec, settle: float, mesh: Mesh, batch: int):
     """
 
     def one(i, seed, nominal, gains):
-        kp, kt = flight_keys(seed, i)
-        draws = uncertainty.sample(spec, kp, nominal)
-        return draws, flight_metrics(cfg, nominal._replace(**draws), gains, kt, settle, nominal)
+        draws, plant, kt = flight_inputs(spec, seed, i, nominal)
+        return draws, flight_metrics(cfg, plant, gains, kt, settle, nominal)
 
     def shard(idx, seed, nominal, gains):
         return jax.lax.map(lambda i: one(i, seed, nominal, gains), idx, batch_size=batch)
