@@ -1,7 +1,13 @@
-"""Actuator faults: partial front-rotor failure (eqs 17–20), first-order rotor lag (scenario 2)."""
+"""Actuators: partial front-rotor failure (eqs 17–20), rotor lag (scenario 2), motor saturation.
+
+With `Config.actuator_limits` the commanded wrench U is split into the four rotor thrusts by the
+inverse mixer, each thrust is limited to [0, thrust_max], the front rotor's is scaled by λ after
+the failure (eq 17 applied per rotor), and the thrusts are mixed back (`actuate`).
+"""
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 
 from dobjax.params import Params
@@ -16,6 +22,45 @@ def mixer(params: Params):
         [-la, 0.0, la, 0.0],
         [-c, c, -c, c],
     ])
+
+
+def unmix(U, params: Params):
+    """Mix⁻¹ U: the rotor thrusts T (4,) [N] that give the wrench U (4,), in closed form."""
+    total = U[0] / 4
+    roll, pitch = U[1] / (2 * params.la), U[2] / (2 * params.la)
+    yaw = U[3] * params.b / (4 * params.kd)
+    return jnp.stack([total - pitch - yaw, total - roll + yaw, total + pitch - yaw,
+                      total + roll + yaw])
+
+
+SMOOTH_WIDTH = 0.02  # width w of the smooth thrust limit as a fraction of thrust_max
+
+
+def limit_thrust(T, params: Params, smooth: bool):
+    """Rotor thrusts limited to [0, thrust_max]: exact (`jnp.clip`) or smooth.
+
+    The smooth limit is w·(softplus(T/w) − softplus((T − T_max)/w)), w = SMOOTH_WIDTH·T_max
+    (0.22 N for the default 11.0 N): strictly increasing, inside (0, T_max) for every T, with
+    slope σ(T/w) − σ((T − T_max)/w) > 0 everywhere, so a saturated rotor keeps a gradient. It
+    departs from the clip by at most w·ln 2 (1.4 % of T_max) at the two corners and by less than
+    w·e^(−δ/w) at a distance δ from them (< 1e-6 N at δ = 15 w = 3.3 N; hover sits 5.5 N away).
+    """
+    if not smooth:
+        return jnp.clip(T, 0.0, params.thrust_max)
+    w = SMOOTH_WIDTH * params.thrust_max
+    return w * (jax.nn.softplus(T / w) - jax.nn.softplus((T - params.thrust_max) / w))
+
+
+def actuate(U, t, params: Params, failure: bool, smooth: bool):
+    """Wrench on the body from the commanded U: Mix · diag(λ(t), 1, 1, 1) · limit(Mix⁻¹ U).
+
+    λ(t) = λ from t_fail (eq 17) when `failure`, else 1; the front rotor then gives at most
+    λ·thrust_max. (4,)
+    """
+    T = limit_thrust(unmix(U, params), params, smooth)
+    if failure:
+        T = T.at[0].multiply(jnp.where(t >= params.t_fail, params.lam, 1.0))
+    return mixer(params) @ T
 
 
 def failure_matrix(lam, params: Params):

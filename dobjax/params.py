@@ -11,12 +11,24 @@ import dataclasses
 import math
 from typing import Literal, NamedTuple
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
 
 class Params(NamedTuple):
-    """Plant, environment and scenario parameters (Table 1, DESIGN.md §3–4). SI units throughout."""
+    """Plant, environment and scenario parameters (Table 1, DESIGN.md §3–4). SI units throughout.
+
+    Default sensor noise `noise_std`, one standard deviation per control sample: position 2 cm
+    (RTK-GNSS: ~1 cm + 1 ppm horizontal, about twice that vertical, e.g. u-blox ZED-F9P; motion
+    capture is better than 1 mm, so 2 cm is the outdoor case); velocity 5 cm/s (the same
+    receivers' Doppler velocity); Euler angles 0.005 rad = 0.3° (roll/pitch of an IMU attitude
+    filter, typically 0.1–0.5°; heading, from dual-antenna RTK or a magnetometer, given the same);
+    body rates 0.01 rad/s = 0.6°/s (MEMS gyros: ~0.005–0.015 °/s/√Hz, ~0.1–0.2 °/s over a 125 Hz
+    band; propeller vibration on a flying airframe raises that several times). White at the
+    control rate: this overstates the high-frequency content of a 10–20 Hz GNSS fix fused by an
+    EKF and leaves out its slow, correlated errors.
+    """
 
     m: float = 2.25  # mass [kg]
     g: float = 9.81  # gravity [m/s²]
@@ -39,6 +51,10 @@ class Params(NamedTuple):
     x1d: jnp.ndarray = np.array([0.8, 0.8])  # (2,) horizontal set-point [m]
     x5d: jnp.ndarray = np.array([10.5, math.radians(30.0)])  # (2,) altitude [m], heading [rad]
     z0: float = 10.0  # initial altitude [m]
+    thrust_max: float = 2.25 * 9.81 / 2  # per-rotor limit [N]: thrust-to-weight 2 (m g / 2)
+    # (4,) sensor white-noise std per control sample: position [m], velocity [m/s], Euler angles
+    # [rad], body rates [rad/s] (RTK-GNSS or motion capture + IMU: see the class docstring)
+    noise_std: jnp.ndarray = np.array([0.02, 0.05, 0.005, 0.01])
 
 
 class Gains(NamedTuple):
@@ -84,6 +100,10 @@ class Config:
     rotor_lag: bool = False  # first-order rotor lag (scenario 2)
     noise_every: int = 10  # Dryden noise sample time in steps (Ts = 0.01 s at dt = 1e-3)
     checkpoint: bool = True  # rematerialise the time scans in reverse mode (memory ~√T)
+    actuator_limits: bool = False  # rotor thrusts limited to [0, thrust_max] (faults.actuate)
+    control_rate: float = 0.0  # controller sample rate [Hz]; 0: continuous, inside every RK4 stage
+    control_delay: int = 0  # computation delay [control samples], with a control rate
+    sensor_noise: bool = False  # the controller and the DOB see X + noise (with a control rate)
 
     @property
     def n_steps(self) -> int:
@@ -93,6 +113,14 @@ class Config:
     def n_log(self) -> int:
         """Number of logged samples, t = 0 included."""
         return self.n_steps // self.log_every + 1
+
+    @property
+    def control_every(self) -> int:
+        """RK4 steps per control period (0: continuous control)."""
+        return int(round(1.0 / (self.control_rate * self.dt))) if self.control_rate else 0
+
+
+POSITIVE_PARAMS = ("m", "g", "I", "la", "b", "kd", "V_min", "lag_pole", "z0", "thrust_max")
 
 
 def validate(cfg: Config, params: Params, gains: Gains, batched_params: bool = False) -> None:
@@ -117,36 +145,82 @@ def validate(cfg: Config, params: Params, gains: Gains, batched_params: bool = F
         raise ValueError(f"cfg.disc must be one of {DISCS}, got {cfg.disc!r}")
     if cfg.controller not in CONTROLLERS:
         raise ValueError(f"cfg.controller must be one of {CONTROLLERS}, got {cfg.controller!r}")
+    _check_sampling(cfg)
     for name, value in params._asdict().items():
-        try:
-            arr = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError(f"params.{name} must be numeric, got {value!r}") from None
         shape = np.shape(Params._field_defaults[name])
         if batched_params:
             shape = (np.shape(params.m)[:1] or (None,)) + shape
-        if arr.shape != shape:
-            raise ValueError(f"params.{name} must have shape {shape}, got {arr.shape}")
-        if not np.all(np.isfinite(arr)):
-            raise ValueError(f"params.{name} must be finite, got {arr.tolist()}")
-    for name in ("m", "g", "I", "la", "b", "kd", "V_min", "lag_pole", "z0"):
-        if np.any(np.asarray(getattr(params, name)) <= 0):
-            value = np.asarray(getattr(params, name)).tolist()
-            raise ValueError(f"params.{name} must be positive, got {value}")
+        arr = _leaf(value, f"params.{name}", shape)
+        if name in POSITIVE_PARAMS and arr is not None and np.any(arr <= 0):
+            raise ValueError(f"params.{name} must be positive, got {arr.tolist()}")
+        if name == "noise_std" and arr is not None and np.any(arr < 0):
+            raise ValueError(f"params.noise_std must be non-negative, got {arr.tolist()}")
+    if cfg.actuator_limits:
+        _check_hover(params)
     check_gains(gains)
+
+
+def _check_sampling(cfg: Config) -> None:
+    """Control rate (a whole number of RK4 steps per period), delay, and what needs a rate."""
+    rate = cfg.control_rate
+    if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not (
+            math.isfinite(rate) and rate >= 0):
+        raise ValueError(f"cfg.control_rate must be a non-negative finite number [Hz], got "
+                         f"{rate!r}")
+    if rate:
+        steps = 1.0 / (rate * cfg.dt)
+        if steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-9 * steps:
+            raise ValueError(f"cfg.control_rate={rate:g} Hz: the period 1/rate = {1 / rate:g} s "
+                             f"is not a whole number of RK4 steps (dt = {cfg.dt:g} s)")
+    delay = cfg.control_delay
+    if isinstance(delay, bool) or not isinstance(delay, int) or delay < 0:
+        raise ValueError(f"cfg.control_delay must be a non-negative integer, got {delay!r}")
+    for name in ("control_delay", "sensor_noise"):
+        if getattr(cfg, name) and not rate:
+            raise ValueError(f"cfg.{name} needs a discrete-time controller: set cfg.control_rate")
+
+
+def _check_hover(params: Params) -> None:
+    """With motor saturation, four rotors at thrust_max must lift the vehicle: 4 T_max > m g."""
+    tm, m, g = (params.thrust_max, params.m, params.g)
+    if any(isinstance(v, jax.core.Tracer) for v in (tm, m, g)):
+        return  # traced: no numbers to check (see `_leaf`)
+    if np.any(4 * np.asarray(tm) <= np.asarray(m) * np.asarray(g)):
+        raise ValueError(f"params.thrust_max={np.asarray(tm).tolist()} N cannot hover: "
+                         f"4 thrust_max must exceed m g = {(np.asarray(m) * g).tolist()} N")
+
+
+def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
+    """`value` as a finite float array of `shape` (ValueError naming `where` otherwise).
+
+    A traced value (under `jax.grad`, `jax.vmap`, `jax.jit`) has no numbers to check: its shape
+    is checked and None returned, so the public entry points stay differentiable and vmappable.
+    """
+    if isinstance(value, jax.core.Tracer):
+        arr, got = None, tuple(value.shape)
+    else:
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{where} must be numeric, got {value!r}") from None
+        got = arr.shape
+    if got != shape:
+        raise ValueError(f"{where} must have shape {shape}, got {got}")
+    if arr is not None and not np.all(np.isfinite(arr)):
+        raise ValueError(f"{where} must be finite, got {arr.tolist()}")
+    return arr
 
 
 GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": ()}
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:
-    """Shape, finiteness and sign of every gain; ValueError naming the field."""
+    """Shape, finiteness and sign of every gain; ValueError naming the field (traced gains:
+    shape only, see `_leaf`)."""
     for name, shape in GAIN_SHAPES.items():
-        arr = np.asarray(getattr(gains, name), dtype=float)
-        if arr.shape != shape:
-            raise ValueError(f"{where}.{name} must have shape {shape}, got {arr.shape}")
-        if not np.all(np.isfinite(arr)):
-            raise ValueError(f"{where}.{name} must be finite, got {arr.tolist()}")
+        arr = _leaf(getattr(gains, name), f"{where}.{name}", shape)
+        if arr is None:  # traced: shape checked only
+            continue
         bad = arr < 0 if name == "l" else arr <= 0
         if np.any(bad):
             sign = "non-negative" if name == "l" else "positive"

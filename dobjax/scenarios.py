@@ -2,6 +2,7 @@
 
 Scenario 1 (§4): constant wind + gusts + Dryden, front rotor at 60 % from 30 s, `sat` law.
 Scenario 2 (§4): no wind, no failure, rotor lag; paper controller vs the baseline of ref. [32].
+Scenario 3 (not in the paper): scenario 1 in field conditions, every realism switch on.
 """
 
 from __future__ import annotations
@@ -62,7 +63,16 @@ def scenario2(controller: str = "paper", **overrides):
     return _override(cfg, params, gains, overrides)
 
 
-SCENARIOS = {"scenario1": scenario1, "scenario2": scenario2}
+def scenario3(**overrides):
+    """Field conditions: scenario 1's wind, gusts, Dryden turbulence and failure, plus rotor lag
+    (20 rad/s), motor saturation (thrust-to-weight 2), sensor noise (`Params.noise_std`) and
+    250 Hz discrete-time control with one sample of computation delay."""
+    cfg = Config(disc="sat", wind=True, dryden=True, failure=True, rotor_lag=True,
+                 actuator_limits=True, sensor_noise=True, control_rate=250.0, control_delay=1)
+    return _override(cfg, Params(), paper_gains(), overrides)
+
+
+SCENARIOS = {"scenario1": scenario1, "scenario2": scenario2, "scenario3": scenario3}
 
 
 def get(name: str, **overrides):

@@ -3,6 +3,20 @@
 Time runs as nested scans (segments → logged blocks → steps) under `jax.checkpoint`; `fold` lets a
 caller reduce the logged samples on the fly (the tuner's cost) so nothing of length T is stored.
 Dryden noise and the failure switch are held constant within a step (DESIGN.md §4).
+
+Discrete-time control (`Config.control_rate` > 0, period P = `control_every` RK4 steps): at
+t_j = j·P the controller measures Y_j = X(t_j) (+ sensor noise), computes U_j and d̂_j, and
+advances its own states (six command filters, seven compensators, the DOB) to t_{j+1} by one RK4
+step of its ODE ċ = F(Y_j, c) of length P with the measurement held. U_j enters a queue of
+`control_delay` + 1 commands and acts `control_delay` periods later, held (zero-order hold) over
+its period; the first command fills the queue. Why one RK4 step: the controller is nonlinear in
+its own states (v2, v3 and u1 go through g2 and ∂w/∂x3), so an exact ZOH exists only for its linear
+parts, while RK4 integrates the whole ODE to O(P⁴) per period; its real stability interval
+|λP| < 2.78 covers the fastest controller pole (H4, a double pole at −20 rad/s) down to 50 Hz with
+room to spare (|λP| = 0.4). The error against continuous control is dominated by the hold of U and
+of the measurement, O(P) globally: the flight converges to the continuous one at first order in P
+(tests/test_discrete.py fits it). The plant steps at dt in between, under the held command, and
+costs no controller evaluation: 4 per period instead of 4 per RK4 step.
 """
 
 from __future__ import annotations
@@ -19,6 +33,10 @@ from dobjax.controller import CtrlState
 from dobjax.params import Config, Gains, Params, validate
 
 MAX_TILT = 1.4  # |φ|, |θ| beyond this [rad] counts as diverged (DESIGN.md §6)
+# Sensor noise of sample j is normal(fold_in(fold_in(key, SENSOR_STREAM), j)); the Dryden noise
+# uses fold_in(key, i) with i = step // noise_every < 2^31 − 1 for any horizon below ~6 years:
+# the two streams never share a key.
+SENSOR_STREAM = 2**31 - 1
 
 
 class State(NamedTuple):
@@ -26,6 +44,14 @@ class State(NamedTuple):
     ctrl: CtrlState  # command filters, compensators, DOB
     lag: jnp.ndarray  # (4,) inputs applied after rotor lag [N, N m]
     dryden: jnp.ndarray  # (5,) Dryden filter states
+
+
+class Hold(NamedTuple):
+    """What a discrete-time controller holds between its samples."""
+
+    queue: jnp.ndarray  # (control_delay + 1, 4) commands U_{j−delay} … U_j; queue[0] acts now
+    Xm: jnp.ndarray  # (12,) the last measurement Y_j
+    dhat: jnp.ndarray  # (6,) the DOB estimate at the last sample
 
 
 class Trajectory(NamedTuple):
@@ -36,6 +62,8 @@ class Trajectory(NamedTuple):
     d: jnp.ndarray  # (N, 6) true lumped disturbance B_d⁺(Ẋ − f(X, U)), eq (23) [N, N m]
     dhat: jnp.ndarray  # (N, 6) DOB estimate, eq (27)
     wind: jnp.ndarray  # (N, 3) wind velocity, inertial [m/s]
+    X_measured: jnp.ndarray  # (N, 12) what the controller saw: X (continuous), else Y_j held
+    rotor_cmd: jnp.ndarray  # (N, 4) commanded rotor thrusts Mix⁻¹ U, before any limit [N]
     diverged: jnp.ndarray  # () bool: |φ| or |θ| > 1.4 rad or non-finite at some step
 
 
@@ -44,8 +72,15 @@ def initial_state(cfg: Config, params: Params, gains: Gains, model: Params) -> S
     X0 = jnp.zeros(12).at[8].set(params.z0)
     ctrl = controller.initial_state(X0, gains, model)
     U0, _, _ = controller.control(X0, ctrl, gains, model, cfg)
-    lag0 = faults.apply_failure(U0, 0.0, params) if cfg.failure else U0
-    return State(X0, ctrl, lag0, jnp.zeros(wind.N_DRYDEN))
+    return State(X0, ctrl, actuators(U0, 0.0, cfg, params), jnp.zeros(wind.N_DRYDEN))
+
+
+def actuators(U, t_step, cfg: Config, params: Params):
+    """The wrench the rotors produce for the command U before their lag: the failure (eq 17)
+    and, with `cfg.actuator_limits`, each rotor limited to [0, thrust_max] (smooth with tanh)."""
+    if cfg.actuator_limits:
+        return faults.actuate(U, t_step, params, cfg.failure, smooth=cfg.disc == "tanh")
+    return faults.apply_failure(U, t_step, params) if cfg.failure else U
 
 
 def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gains,
@@ -57,7 +92,22 @@ def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gai
     to that model, so a model mismatch shows up in d, as unmodeled dynamics do.
     """
     U, dctrl, dhat = controller.control(s.X, s.ctrl, gains, model, cfg)
-    U_body = faults.apply_failure(U, t_step, params) if cfg.failure else U
+    Xdot, dlag, ddryden, out = plant_rates(t, s, U, n, t_step, cfg, params, model)
+    return State(Xdot, dctrl, dlag, ddryden), out | dict(dhat=dhat, X_measured=s.X)
+
+
+def held_field(t, s: State, hold: Hold, n, t_step, cfg: Config, params: Params, model: Params):
+    """Derivative of the plant, lag and Dryden states under the held command `hold.queue[0]`
+    (discrete-time control: the controller's states do not move between samples; `s.ctrl` is
+    passed through untouched). Returns (Ṡ with ctrl = s.ctrl's structure left empty, outputs)."""
+    Xdot, dlag, ddryden, out = plant_rates(t, s, hold.queue[0], n, t_step, cfg, params, model)
+    return State(Xdot, (), dlag, ddryden), out | dict(dhat=hold.dhat, X_measured=hold.Xm)
+
+
+def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: Params):
+    """Rates of the plant, rotor-lag and Dryden states under the command U, and the outputs
+    U, U_applied, d (eq 23), wind and rotor_cmd. Returns (Ẋ, lag rate, Dryden rate, outputs)."""
+    U_body = actuators(U, t_step, cfg, params)
     if cfg.rotor_lag:
         dlag, U_body = faults.lag_rate(s.lag, U_body, params), s.lag
     else:
@@ -74,8 +124,45 @@ def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gai
     force = wind.drag(v, v_wind, s.X[dynamics.ANG], params) if windy else jnp.zeros(3, v.dtype)
     Xdot = dynamics.plant(s.X, U_body, force, params)
     d = dynamics.Bd_pinv(Xdot - dynamics.f(s.X, U, model), model)
-    out = dict(U=U, U_applied=U_body, d=d, dhat=dhat, wind=v_wind)
-    return State(Xdot, dctrl, dlag, ddryden), out
+    out = dict(U=U, U_applied=U_body, d=d, wind=v_wind, rotor_cmd=faults.unmix(U, params))
+    return Xdot, dlag, ddryden, out
+
+
+def measurement(X, key, j, cfg: Config, params: Params):
+    """Y_j = X + noise (12,): white, std `params.noise_std` = (position, velocity, Euler angles,
+    body rates) per block, drawn from the SENSOR_STREAM of `key` (independent of the Dryden
+    noise). X itself without `cfg.sensor_noise`."""
+    if not cfg.sensor_noise:
+        return X
+    std = jnp.zeros(12, X.dtype)
+    for block, sigma in zip((dynamics.POS, dynamics.VEL, dynamics.ANG, dynamics.RATE),
+                            params.noise_std, strict=True):
+        std = std.at[block].set(sigma)
+    k = jax.random.fold_in(jax.random.fold_in(key, SENSOR_STREAM), j)
+    return X + std * jax.random.normal(k, (12,), X.dtype)
+
+
+def control_sample(s: State, hold: Hold, j, key, cfg: Config, params: Params, gains: Gains,
+                   model: Params):
+    """Sample j of the discrete-time controller (module docstring): measure, compute U_j and d̂_j,
+    advance the controller one period by one RK4 step with Y_j held, queue U_j."""
+    Y = measurement(s.X, key, j, cfg, params)
+    U, _, dhat = controller.control(Y, s.ctrl, gains, model, cfg)
+
+    def rate(_, c):
+        return controller.control(Y, c, gains, model, cfg)[1]
+
+    ctrl = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt)
+    return s._replace(ctrl=ctrl), Hold(jnp.concatenate([hold.queue[1:], U[None]]), Y, dhat)
+
+
+def initial_hold(s0: State, key, cfg: Config, params: Params, gains: Gains, model: Params):
+    """(state, hold) after the sample at t = 0: the queue filled with U_0, the lag state at U_0's
+    wrench (as `initial_state` does for continuous control)."""
+    empty = Hold(jnp.zeros((cfg.control_delay + 1, 4), s0.X.dtype), s0.X, jnp.zeros(6, s0.X.dtype))
+    s, hold = control_sample(s0, empty, 0, key, cfg, params, gains, model)
+    queue = jnp.broadcast_to(hold.queue[-1], hold.queue.shape)
+    return s._replace(lag=actuators(queue[0], 0.0, cfg, params)), hold._replace(queue=queue)
 
 
 def _axpy(a, x, y):
@@ -92,8 +179,8 @@ def rk4(fun, t, s, dt):
     return _axpy(dt, incr, s)
 
 
-def _healthy(s: State):
-    finite = jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves(s)]))
+def _healthy(s: State, hold: Hold | None = None):
+    finite = jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves((s, hold))]))
     return finite & jnp.all(jnp.abs(s.X[4:6]) < MAX_TILT)
 
 
@@ -111,30 +198,49 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
 
     `model_params` (default: `params`) is the controller's model of the plant: pass the nominal
     Params there and perturbed ones as `params` to fly a plant–model mismatch.
-    A sample is a dict (t, X, U, U_applied, d, dhat, wind) taken every `cfg.log_every` steps,
-    t = 0 included. Time is two nested `lax.scan`s (segments of blocks of steps), each body under
+    A sample is a dict (t, X, U, U_applied, d, dhat, wind, X_measured, rotor_cmd) taken every
+    `cfg.log_every` steps, t = 0 included; with discrete-time control U, d̂ and X_measured are those
+    held over the step that starts at t (the sample at a control instant shows the new command).
+    Time is two nested `lax.scan`s (segments of blocks of steps), each body under
     `jax.checkpoint`: reverse-mode memory grows like √T when `update` returns no y.
     Returns (acc, ys stacked over samples, diverged).
     """
     dt = cfg.dt
     model = params if model_params is None else model_params
-    s0 = initial_state(cfg, params, gains, model)
+    every = cfg.control_every
+    s0, hold0 = initial_state(cfg, params, gains, model), None
+    if every:
+        s0, hold0 = initial_hold(s0, key, cfg, params, gains, model)
 
     def noise(k):
         return wind.noise(key, k, cfg.noise_every) if cfg.dryden else jnp.zeros(3)
 
-    def field(k):
-        return lambda t, s: vector_field(t, s, noise(k), k * dt, cfg, params, gains, model)[0]
+    def fields(t, s, hold, k):
+        if every:
+            return held_field(t, s, hold, noise(k), k * dt, cfg, params, model)
+        return vector_field(t, s, noise(k), k * dt, cfg, params, gains, model)
+
+    def advance(s, hold, k):
+        """One RK4 step from step k; with discrete control, the sample due at its end."""
+        if not every:
+            return rk4(lambda t, x: fields(t, x, hold, k)[0], k * dt, s, dt), hold
+        plant = rk4(lambda t, x: fields(t, x, hold, k)[0], k * dt, s._replace(ctrl=()), dt)
+        j, due = (k + 1) // every, (k + 1) % every == 0  # k is not batched: a real branch
+        return jax.lax.cond(due, lambda a, h: control_sample(a, h, j, key, cfg, params, gains,
+                                                              model),
+                            lambda a, h: (a, h), plant._replace(ctrl=s.ctrl), hold)
 
     def step(carry, _):
-        s, k, alive = carry
-        s_in = _where(alive, s, s0)  # a frozen flight steps a safe state: no NaN, even unused
-        s_new = rk4(field(k), k * dt, s_in, dt)
-        ok = alive & _healthy(s_new)
-        return (_where(ok, s_new, s), k + 1, ok), None
+        s, hold, k, alive = carry
+        # a frozen flight steps a safe state: no NaN, even unused
+        s_in, hold_in = _where(alive, (s, hold), (s0, hold0))
+        s_new, hold_new = advance(s_in, hold_in, k)
+        ok = alive & _healthy(s_new, hold_new)
+        s_new, hold_new = _where(ok, (s_new, hold_new), (s, hold))
+        return (s_new, hold_new, k + 1, ok), None
 
-    def sample(s, k):
-        _, out = vector_field(k * dt, s, noise(k), k * dt, cfg, params, gains, model)
+    def sample(s, hold, k):
+        _, out = fields(k * dt, s, hold, k)
         return dict(t=k * dt, X=s.X, **out)
 
     remat = jax.checkpoint if cfg.checkpoint else (lambda f: f)
@@ -143,7 +249,7 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
     def block(carry, _):
         flight, acc = carry
         flight, _ = jax.lax.scan(step, flight, None, length=cfg.log_every)
-        acc, y = update(acc, sample(flight[0], flight[1]))
+        acc, y = update(acc, sample(*flight[:3]))
         return (flight, acc), y
 
     @remat
@@ -152,9 +258,9 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
 
     n_blocks = cfg.n_log - 1
     seg = _segment_length(n_blocks)
-    acc, y0 = update(acc0, sample(s0, jnp.asarray(0)))
-    flight0 = (s0, jnp.asarray(0), jnp.asarray(True))
-    ((_, _, alive), acc), ys = jax.lax.scan(segment, (flight0, acc), None, length=n_blocks // seg)
+    acc, y0 = update(acc0, sample(s0, hold0, jnp.asarray(0)))
+    flight0 = (s0, hold0, jnp.asarray(0), jnp.asarray(True))
+    ((*_, alive), acc), ys = jax.lax.scan(segment, (flight0, acc), None, length=n_blocks // seg)
     ys = jax.tree.map(lambda a, b: jnp.concatenate([a[None], b.reshape((-1,) + b.shape[2:])]),
                       y0, ys)
     return acc, ys, ~alive
