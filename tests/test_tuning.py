@@ -138,7 +138,7 @@ def _hand_traj():
     d = jnp.asarray(e)
     z = jnp.zeros_like(d)
     return Trajectory(t=jnp.stack([t, t]), X=None, U=None, U_applied=None, d=d, dhat=z, wind=None,
-                      diverged=None)
+                      X_measured=None, rotor_cmd=None, diverged=None)
 
 
 def test_bound_margins_by_hand():
