@@ -1,9 +1,12 @@
-"""Gradient tuning of the controller gains: `python -m tuning.optimize --help`.
+"""Robust gradient tuning of the controller gains: `python -m tuning.optimize --help`.
 
-Decision variables (DESIGN.md §6): log k (6), log l (3), log L_d (6), log ε, and with
-`--tune-filters` log a (6, 2): positive by construction. The loss is `tuning.cost.loss` over the
-training seeds with the smooth tanh(z/ε) law; the bound conditions (49, 65, 80) enter as a penalty.
-Held-out seeds (disjoint from the training ones) judge the result against the paper's gains.
+Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, and with
+`--tune-filters` log a (6, 2): positive by construction. The loss (`tuning.cost.loss`) spans every
+`--scenario`; each scenario's training flights draw their plant from the uncertainty spec
+(plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the smooth tanh(z/ε) law.
+Safety (tilt, chattering, saturation, bound conditions 49/65/80) enters as penalties. The result
+is written only if it passes the validation gate (`tuning.gate`) on fresh flights; otherwise
+OUT.rejected.yaml is written and the exit status is 1.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ import argparse
 import dataclasses
 import io
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -21,9 +25,8 @@ import jax.numpy as jnp
 import numpy as np
 import optax
 
-from dobjax import scenarios
-from dobjax.params import Gains, validate
-from tuning import cost
+from dobjax.params import Gains, paper_gains, validate
+from tuning import cost, gate, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
 
@@ -44,42 +47,33 @@ def to_gains(theta: dict, base: Gains) -> Gains:
     return base._replace(**{n: jnp.exp(v) for n, v in theta.items()})
 
 
-def seed_keys(base_seed: int, start: int, count: int):
-    """Keys fold_in(PRNGKey(base_seed), i), i in [start, start + count): disjoint index ranges."""
-    base = jax.random.PRNGKey(base_seed)
-    return jax.vmap(lambda i: jax.random.fold_in(base, i))(jnp.arange(start, start + count))
-
-
-def _loss(theta, keys, cfg, cc, params, base):
-    return cost.loss(cfg, cc, params, to_gains(theta, base), keys)
+def _loss(theta, problems, cfgs, cc, base):
+    return cost.loss(cfgs, cc, problems, to_gains(theta, base))
 
 
 @jax.jit(static_argnums=(2, 3))
-def _reverse(theta, keys, cfg, cc, params, base):
-    return jax.value_and_grad(_loss, has_aux=True)(theta, keys, cfg, cc, params, base)
+def _reverse(theta, problems, cfgs, cc, base):
+    return jax.value_and_grad(_loss, has_aux=True)(theta, problems, cfgs, cc, base)
 
 
 @jax.jit(static_argnums=(2, 3))
-def _forward(theta, keys, cfg, cc, params, base):
+def _forward(theta, problems, cfgs, cc, base):
     def with_value(th):
-        val, aux = _loss(th, keys, cfg, cc, params, base)
+        val, aux = _loss(th, problems, cfgs, cc, base)
         return val, (val, aux)
 
     grad, (val, aux) = jax.jacfwd(with_value, has_aux=True)(theta)
     return (val, aux), grad
 
 
-_evaluate = jax.jit(cost.evaluate, static_argnums=(0, 1))
-
-
-def make_value_and_grad(cfg, cc, params, base: Gains, mode: str):
-    """θ, keys ↦ ((loss, aux), ∇θ loss) by reverse mode (checkpointed scans) or forward mode
+def make_value_and_grad(cfgs: tuple, cc, base: Gains, mode: str):
+    """θ, problems ↦ ((loss, aux), ∇θ loss) by reverse mode (checkpointed scans) or forward mode
     (`jax.jacfwd`: memory independent of T, cost ∝ number of decision variables).
 
     The jitted functions live at module level, so repeated runs in one process compile once.
     """
     fun = _reverse if mode == "reverse" else _forward
-    return lambda theta, keys: fun(theta, keys, cfg, cc, params, base)
+    return lambda theta, problems: fun(theta, problems, cfgs, cc, base)
 
 
 # ----------------------------------------------------------------------------- checkpoints
@@ -107,67 +101,57 @@ def load_checkpoint(path: Path, like, run: dict):
 
 
 # ----------------------------------------------------------------------------- reporting
-def summarize(ev: dict) -> dict:
-    rms = np.asarray(ev["rms"])
-    return dict(
-        rms_mean=float(rms.mean()), rms_p95=float(np.percentile(rms, 95)),
-        rms_late_mean=float(np.asarray(ev["rms_late"]).mean()),
-        rms_late_p95=float(np.percentile(np.asarray(ev["rms_late"]), 95)),
-        e_max=[float(x) for x in np.asarray(ev["e_max"])],
-        margins=[float(x) for x in np.asarray(ev["margins"])],
-        n_diverged=int(np.asarray(ev["diverged"]).sum()),
-        cost=float(np.asarray(ev["J"]).mean()),
-    )
-
-
 def _fmt(v):
     return "[" + ", ".join(f"{x:.4g}" for x in np.ravel(v)) + "]"
 
 
-def report_table(paper: Gains, tuned: Gains, ev_p: dict, ev_t: dict) -> str:
+def gains_table(paper: Gains, tuned: Gains) -> str:
     rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n)))
             for n in ("k", "l", "Ld", "eps", "a")]
-    rows += [
-        ("held-out RMS mean [m]", f"{ev_p['rms_mean']:.4f}", f"{ev_t['rms_mean']:.4f}"),
-        ("held-out RMS p95 [m]", f"{ev_p['rms_p95']:.4f}", f"{ev_t['rms_p95']:.4f}"),
-        (f"RMS t>={cost.T_LATE:g}s mean [m]", f"{ev_p['rms_late_mean']:.4f}",
-         f"{ev_t['rms_late_mean']:.4f}"),
-        (f"RMS t>={cost.T_LATE:g}s p95 [m]", f"{ev_p['rms_late_p95']:.4f}",
-         f"{ev_t['rms_late_p95']:.4f}"),
-        ("max |d-dhat| [N, N m]", _fmt(ev_p["e_max"]), _fmt(ev_t["e_max"])),
-        ("margins l2, l4, l6", _fmt(ev_p["margins"]), _fmt(ev_t["margins"])),
-        ("diverged", str(ev_p["n_diverged"]), str(ev_t["n_diverged"])),
-        ("held-out cost", f"{ev_p['cost']:.5g}", f"{ev_t['cost']:.5g}"),
-    ]
-    w0 = max(len(r[0]) for r in rows)
-    w1 = max(len(r[1]) for r in rows)
-    lines = [f"{'':{w0}}  {'paper':{w1}}  tuned", "-" * (w0 + w1 + 40)]
-    lines += [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows]
-    return "\n".join(lines)
+    w0, w1 = (max(len(r[i]) for r in rows) for i in (0, 1))
+    return "\n".join([f"{'gains':{w0}}  {'paper':{w1}}  tuned"]
+                     + [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows])
 
 
 # ----------------------------------------------------------------------------- CLI
 def parse_args(argv=None) -> argparse.Namespace:
     p = argparse.ArgumentParser(prog="python -m tuning.optimize", description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    p.add_argument("--scenario", default="scenario1", help="scenario1 or scenario2")
+    p.add_argument("--scenario", action="append", default=None,
+                   help="scenario to train and validate on; repeat for several "
+                        "(default: scenario1)")
+    p.add_argument("--spec", default=str(uncertainty.DEFAULT_SPEC), help="uncertainty spec YAML")
+    p.add_argument("--vary", action="append", default=[], metavar="NAME=KIND:VALUE",
+                   help="override one spec entry (as in tuning.sweep)")
     p.add_argument("--init", default="paper", help="starting gains: 'paper' or a gains YAML file")
-    p.add_argument("--seeds", type=int, default=8, help="training Dryden seeds")
-    p.add_argument("--holdout", type=int, default=32, help="held-out seeds (disjoint from train)")
-    p.add_argument("--seed", type=int, default=0, help="base seed: flight i uses fold_in(seed, i)")
-    p.add_argument("--horizon", type=float, default=35.0, help="flight length [s]")
+    p.add_argument("--seeds", type=int, default=8, help="training flights per scenario")
+    p.add_argument("--validate", type=int, default=512,
+                   help="validation flights per scenario and law (disjoint from training)")
+    p.add_argument("--seed", type=int, default=0, help="base seed of the sweep's seed scheme")
+    p.add_argument("--horizon", type=float, default=25.0, help="flight length [s]")
+    p.add_argument("--settle", type=float, default=10.0, help="start of the late window [s]")
     p.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
     p.add_argument("--steps", type=int, default=20, help="optimizer steps")
     p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
     p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax method")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
-    p.add_argument("--objective", default="mean", choices=("mean", "cvar"),
-                   help="mean over seeds, or CVaR of the worst --alpha fraction")
-    p.add_argument("--alpha", type=float, default=0.25, help="CVaR tail fraction")
-    p.add_argument("--w-u", type=float, default=1e-3, help="control-effort weight")
+    p.add_argument("--objective", default="mean+cvar", choices=cost.OBJECTIVES,
+                   help="over flights: mean, CVaR of the worst --alpha, or their average")
+    p.add_argument("--alpha", type=float, default=0.25, help="CVaR tail fraction, in (0, 1]")
+    p.add_argument("--w-u", type=float, default=0.0, help="control-effort weight")
     p.add_argument("--w-psi", type=float, default=1.0, help="heading-error weight [m²/rad²]")
     p.add_argument("--w-bound", type=float, default=10.0, help="bound-condition penalty weight")
     p.add_argument("--safety", type=float, default=0.1, help="required relative bound margin δ")
+    p.add_argument("--max-tilt", type=float, default=25.0,
+                   help="limit of max |roll|, |pitch| [deg]")
+    p.add_argument("--w-tilt", type=float, default=10.0, help="tilt penalty weight")
+    p.add_argument("--max-chatter", type=float, default=2.0,
+                   help="limit of chattering (TV/s of U2..U4), x the paper gains' on the same "
+                        "flights")
+    p.add_argument("--w-chatter", type=float, default=10.0, help="chattering penalty weight")
+    p.add_argument("--max-saturation", type=float, default=0.02,
+                   help="limit of the fraction of time a rotor is saturated (motor limits on)")
+    p.add_argument("--w-saturation", type=float, default=10.0, help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
     p.add_argument("--mode", default="reverse", choices=("reverse", "forward"),
                    help="gradient: reverse mode (checkpointed) or forward mode (jacfwd)")
@@ -177,17 +161,47 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--history", default=None, help="write the cost history JSON here")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
-    for name in ("seeds", "holdout", "steps", "checkpoint_every"):
-        if getattr(args, name) < 1:
-            flag = name.replace("_", "-")
-            raise ValueError(f"--{flag} must be at least 1, got {getattr(args, name)}")
-    for name in ("lr", "clip", "alpha", "dt", "horizon"):
-        if not getattr(args, name) > 0:
-            raise ValueError(f"--{name} must be positive, got {getattr(args, name)}")
+    args.scenario = args.scenario or ["scenario1"]
+    check_args(args)
     return args
 
 
-def descent_step(tree, meta: dict, vg, update, keys):
+def check_args(args) -> None:
+    """One-line ValueError for every bad value (before anything is flown or written)."""
+    def flag(name):
+        return "--" + name.replace("_", "-")
+
+    for name in ("seeds", "validate", "steps", "checkpoint_every"):
+        if getattr(args, name) < 1:
+            raise ValueError(f"{flag(name)} must be at least 1, got {getattr(args, name)}")
+    for name in ("lr", "clip", "dt", "horizon", "max_tilt", "max_chatter", "max_saturation"):
+        v = getattr(args, name)
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{flag(name)} must be a positive finite number, got {v}")
+    for name in ("w_u", "w_psi", "w_bound", "safety", "w_tilt", "w_chatter", "w_saturation",
+                 "settle"):
+        v = getattr(args, name)
+        if not (math.isfinite(v) and v >= 0):
+            raise ValueError(f"{flag(name)} must be a non-negative finite number, got {v}")
+    if not (0 < args.alpha <= 1):
+        raise ValueError(f"--alpha must be in (0, 1], got {args.alpha}")
+    if not args.safety < 1:
+        raise ValueError(f"--safety must be below 1 (a relative margin), got {args.safety}")
+    if args.seed < 0:
+        raise ValueError(f"--seed must be non-negative, got {args.seed}")
+    if args.validate >= training.TRAIN_OFFSET:
+        raise ValueError(f"--validate must be below {training.TRAIN_OFFSET} (training flights "
+                         f"start there)")
+    if len(set(args.scenario)) != len(args.scenario):
+        raise ValueError(f"--scenario given twice: {args.scenario}")
+    if args.init != "paper" and not Path(args.init).is_file():
+        raise ValueError(f"--init {args.init}: no such gains file")
+    out = Path(args.out)
+    if out.is_dir():
+        raise ValueError(f"--out {out} is a folder; give a file name")
+
+
+def descent_step(tree, meta: dict, vg, update, problems):
     """One safeguarded descent step: evaluate at θ, then step or back off.
 
     A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
@@ -195,7 +209,7 @@ def descent_step(tree, meta: dict, vg, update, keys):
     point and the step length is halved (`scale`). A NaN gradient is never stepped on.
     """
     theta, opt_state, best_theta = tree
-    (val, aux), grad = vg(theta, keys)
+    (val, aux), grad = vg(theta, problems)
     val, n_div = float(val), int(aux["n_diverged"])
     finite = np.isfinite(val) and all(bool(jnp.all(jnp.isfinite(g)))
                                       for g in jax.tree.leaves(grad))
@@ -203,40 +217,62 @@ def descent_step(tree, meta: dict, vg, update, keys):
     ok = finite and (best is None
                      or (val <= (1 + REJECT) * best["loss"] and n_div <= best["n_div"]))
     meta["history"].append(dict(
-        step=meta["step"], loss=val, objective=float(aux["objective"]),
-        penalty=float(aux["penalty"]), rel_margin=[float(x) for x in aux["rel_margin"]],
-        n_diverged=n_div, accepted=ok, scale=meta["scale"],
+        step=meta["step"], loss=val, n_diverged=n_div, accepted=ok, scale=meta["scale"],
+        rel_margin=[float(x) for x in aux["rel_margin"]],
+        **{k: float(v) for k, v in aux.items() if k not in ("rel_margin", "n_diverged")},
         theta={k: np.asarray(v).tolist() for k, v in theta.items()}))
     if not ok:
         meta["scale"] *= 0.5
         return (best_theta, opt_state, best_theta), meta
     if best is None or val < best["loss"]:
-        meta["best"], best_theta = dict(loss=val, n_div=n_div), theta
+        meta["best"], best_theta = dict(loss=val, n_div=n_div, step=meta["step"]), theta
     updates, opt_state = update(grad, opt_state, theta)
     updates = jax.tree.map(lambda u: meta["scale"] * u, updates)
     return (optax.apply_updates(theta, updates), opt_state, best_theta), meta
 
 
+RUN_KEYS = ("scenario", "spec", "vary", "init", "seeds", "seed", "horizon", "settle", "dt",
+            "lr", "optimizer", "clip", "objective", "alpha", "w_u", "w_psi", "w_bound", "safety",
+            "max_tilt", "w_tilt", "max_chatter", "w_chatter", "max_saturation", "w_saturation",
+            "tune_filters", "mode")
+
+
 def run_id(args) -> dict:
     """What a checkpoint must agree on to be resumed."""
-    keep = ("scenario", "init", "seeds", "seed", "horizon", "dt", "lr", "optimizer", "clip",
-            "objective", "alpha", "w_u", "w_psi", "w_bound", "safety", "tune_filters", "mode")
-    return {k: getattr(args, k) for k in keep}
+    return {k: getattr(args, k) for k in RUN_KEYS}
 
 
-def main(argv=None) -> dict:
-    args = parse_args(argv)
-    cfg, params, default = scenarios.get(args.scenario, horizon=args.horizon, dt=args.dt,
-                                         disc="tanh")
-    base = resolve_gains(args.init, default)
-    validate(cfg, params, base)
-    cc = cost.CostConfig(w_psi=args.w_psi, w_u=args.w_u, objective=args.objective,
-                         alpha=args.alpha, w_bound=args.w_bound, safety=args.safety)
-    train = seed_keys(args.seed, 0, args.seeds)
-    held = seed_keys(args.seed, args.seeds, args.holdout)
+def cost_config(args) -> cost.CostConfig:
+    return cost.CostConfig(
+        w_psi=args.w_psi, w_u=args.w_u, objective=args.objective, alpha=args.alpha,
+        w_bound=args.w_bound, safety=args.safety,
+        max_tilt=math.radians(args.max_tilt), w_tilt=args.w_tilt, max_chatter=args.max_chatter,
+        w_chatter=args.w_chatter, max_saturation=args.max_saturation,
+        w_saturation=args.w_saturation)
+
+
+def setup(args):
+    """Scenarios (cfg, nominal, spec), the training problems and the starting gains."""
+    entries = uncertainty.apply_overrides(uncertainty.load_spec(args.spec), args.vary)
+    cc = cost_config(args)
+    paper = paper_gains()
+    if not args.settle < args.horizon:
+        raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
+    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle)
+            for name in args.scenario}
+    base = resolve_gains(args.init, paper)
+    for cfg, nominal, _, _ in scen.values():
+        validate(cfg, nominal, base)
+    problems = tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, args.seeds,
+                                      paper) for cfg, nominal, spec, settle in scen.values())
+    cfgs = tuple(cfg for cfg, _, _, _ in scen.values())
+    return scen, cc, cfgs, problems, paper, base
+
+
+def tune(args, cfgs, cc, problems, base):
+    """The safeguarded descent; returns (best θ, history, wall time [s])."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
-
     theta = to_theta(base, args.tune_filters)
     opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
     tree = (theta, opt.init(theta), theta)  # decision variables, optimizer state, best point
@@ -245,7 +281,7 @@ def main(argv=None) -> dict:
         if not ckpt.exists():
             raise ValueError(f"--resume: no checkpoint {ckpt}")
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
-    vg = make_value_and_grad(cfg, cc, params, base, args.mode)
+    vg = make_value_and_grad(cfgs, cc, base, args.mode)
     update = jax.jit(opt.update)
 
     from tqdm import tqdm
@@ -254,35 +290,70 @@ def main(argv=None) -> dict:
                desc="tuning", disable=args.no_progress, file=sys.stderr)
     t0 = time.perf_counter()
     for step in bar:
-        tree, meta = descent_step(tree, meta, vg, update, train)
+        tree, meta = descent_step(tree, meta, vg, update, problems)
         h = meta["history"][-1]
-        bar.set_postfix(cost=f"{h['objective']:.4g}", pen=f"{h['penalty']:.2g}",
-                        margin=_fmt(h["rel_margin"]), scale=f"{meta['scale']:.2g}")
+        bar.set_postfix(loss=f"{h['loss']:.4g}", obj=f"{h['objective']:.4g}",
+                        pen=f"{h['penalty']:.2g}", div=h["n_diverged"],
+                        scale=f"{meta['scale']:.2g}")
         meta["step"] = step + 1
         if (step + 1) % args.checkpoint_every == 0 or step + 1 == args.steps:
             save_checkpoint(ckpt, tree, meta)
-    theta, history = tree[2], meta["history"]  # the best point evaluated
-    wall = time.perf_counter() - t0
+    return tree[2], meta, time.perf_counter() - t0
 
-    tuned = jax.tree.map(np.asarray, to_gains(theta, base))
-    ev_paper = summarize(_evaluate(cfg, cc, params, base, held))
-    ev_tuned = summarize(_evaluate(cfg, cc, params, tuned, held))
-    print(report_table(base, tuned, ev_paper, ev_tuned))
-    provenance = dict(
-        scenario=args.scenario, init=args.init, horizon=args.horizon, dt=args.dt,
-        disc="tanh", train_seeds=[args.seed, 0, args.seeds],
-        holdout_seeds=[args.seed, args.seeds, args.seeds + args.holdout],
-        steps=args.steps, optimizer=args.optimizer, lr=args.lr, objective=args.objective,
-        cost=dataclasses.asdict(cc) | {"u_scale": list(cc.u_scale)},
-        cost_before=ev_paper["cost"], cost_after=ev_tuned["cost"],
-        heldout_paper=ev_paper, heldout_tuned=ev_tuned, wall_s=round(wall, 1),
-    )
-    save_gains(out, tuned, provenance)
+
+def validation(args, scen, paper, tuned, cc):
+    """Gate report {scenario: {law: {paper, tuned}}} and the checks of every scenario."""
+    report, checks = {}, []
+    for name, (cfg, nominal, spec, settle) in scen.items():
+        report[name] = gate.fly(cfg, nominal, spec, paper, tuned, args.validate, args.seed, settle,
+                                progress=not args.no_progress)
+        checks += [(f"{name}: {c}", ok, d) for c, ok, d in gate.checks(
+            report[name], args.max_tilt, args.max_chatter, args.max_saturation,
+            getattr(cfg, "actuator_limits", False))]
+    return report, checks
+
+
+def main(argv=None) -> int:
+    args = parse_args(argv)
+    scen, cc, cfgs, problems, paper, base = setup(args)
+    theta, meta, wall = tune(args, cfgs, cc, problems, base)
+    out = Path(args.out)
     if args.history:
-        write_atomic(args.history, json.dumps(history, indent=1))
+        write_atomic(args.history, json.dumps(meta["history"], indent=1))
+    if meta["best"]["step"] == 0 and meta["step"] > 1:
+        print(f"error: every step was rejected or worse than the start (best loss "
+              f"{meta['best']['loss']:.5g} at step 0); nothing written", file=sys.stderr)
+        return 1
+    tuned = jax.tree.map(np.asarray, to_gains(theta, base))
+    report, checks = validation(args, scen, paper, tuned, cc)
+    print(gains_table(paper, tuned))
+    for name in scen:
+        print()
+        print(gate.table(name, report[name]))
+    print()
+    for name, ok, detail in checks:
+        print(f"{'PASS' if ok else 'FAIL'}  {name}: {detail}")
+    passed = all(ok for _, ok, _ in checks)
+    h0, hb = meta["history"][0], meta["history"][meta["best"]["step"]]
+    provenance = dict(
+        run_id(args), disc_trained="tanh", validate=args.validate,
+        train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
+        validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],
+        loss_start=h0["loss"], loss_best=hb["loss"],
+        uncertainty={n: uncertainty.spec_dict(s) for n, (_, _, s, _) in scen.items()},
+        late_window_s={n: w for n, (_, _, _, w) in scen.items()},
+        cost=dataclasses.asdict(cc), wall_s=round(wall, 1), validation=report,
+        gate={name: dict(passed=ok, detail=d) for name, ok, d in checks}, gate_passed=passed)
+    target = out if passed else out.with_name(out.stem + ".rejected" + out.suffix)
+    save_gains(target, tuned, provenance)
+    if not passed:
+        failed = "; ".join(f"{n} ({d})" for n, ok, d in checks if not ok)
+        print(f"error: validation gate failed: {failed}; wrote {target}, not {out}",
+              file=sys.stderr)
+        return 1
     print(f"wrote {out}", file=sys.stderr)
-    return dict(gains=tuned, history=history, paper=ev_paper, tuned=ev_tuned)
+    return 0
 
 
 if __name__ == "__main__":
-    cli_errors(main)
+    raise SystemExit(cli_errors(main))

@@ -20,6 +20,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
+from pathlib import Path
 
 import jax
 import jax.numpy as jnp
@@ -27,6 +28,8 @@ import numpy as np
 
 from dobjax.params import Config, Params
 from tuning.io import read_yaml
+
+DEFAULT_SPEC = Path(__file__).with_name("default_uncertainty.yaml")  # the sweep's and tuner's
 
 # Sweepable fields, in the (fixed) order that names their random streams, and their domains.
 PARAMS = ("m", "I", "Cd", "lam", "t_fail", "W6", "lag_pole")
@@ -119,7 +122,7 @@ def _check_domain(name: str, dist: Dist, where: str) -> None:
                         f"but the support reaches {hi:g}")
 
 
-def _canonical(entries: dict) -> Spec:
+def canonical(entries: dict) -> Spec:
     return tuple((p, entries[p]) for p in PARAMS if p in entries)
 
 
@@ -179,7 +182,7 @@ def active(entries: dict, cfg: Config) -> tuple[Spec, list[str]]:
     acts = {"lam": cfg.failure, "t_fail": cfg.failure, "W6": cfg.dryden,
             "lag_pole": cfg.rotor_lag, "Cd": cfg.wind or cfg.dryden}
     keep = {p: d for p, d in entries.items() if acts.get(p, True)}
-    return _canonical(keep), [p for p in PARAMS if p in entries and p not in keep]
+    return canonical(keep), [p for p in PARAMS if p in entries and p not in keep]
 
 
 def spec_dict(spec: Spec) -> dict:

@@ -1,0 +1,123 @@
+"""The validation gate: tuned gains are written only if they fly at least as safely as the paper's.
+
+After tuning, the paper's and the tuned gains fly the same fresh validation flights (flights
+0 … N−1 of the sweep's seed scheme, `tuning.training`) through the sweep's own driver
+(`tuning.montecarlo.run`, one code path), with the law that flies (`sat`) and with the tuned law
+(`tanh`). The gate reads the `sat` flights of every scenario:
+
+- divergence: no more diverged flights than the paper's gains;
+- tilt: every healthy flight's max |φ|, |θ| ≤ max_tilt;
+- chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
+  paper's on the same flights;
+- saturation (with motor limits): every healthy flight's saturated fraction ≤ max_saturation;
+- bound conditions (49, 65, 80): hold on every healthy flight.
+Tracking (late RMS p50/p95/p99) is reported beside them, not gated: the gate is about safety.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from tuning import montecarlo
+from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
+from tuning.stats import describe, wilson_interval
+
+LAWS = ("sat", "tanh")
+GATED_LAW = "sat"
+
+
+def figures(m: dict) -> dict:
+    """The gate's figures of one gains set from the per-flight metrics of `montecarlo.run`."""
+    div = np.asarray(m["diverged"], bool)
+    ok = ~div
+    n, k = len(div), int(div.sum())
+
+    def d(col):
+        return describe(np.asarray(m[col])[ok]) or {}
+
+    rms, tilt, sat = d("rms_pos_m"), d("max_tilt_deg"), d("sat_frac")
+    margins = np.stack([np.asarray(m[c]) for c in MARGIN_COLS], axis=1)[ok]
+    return dict(
+        flights=n, diverged=k, divergence_ci95=list(wilson_interval(k, n)),
+        rms_late_mm={q: 1e3 * rms[q] for q in ("mean", "p50", "p95", "p99")} if rms else None,
+        tilt_deg=dict(p95=tilt["p95"], max=tilt["max"]) if tilt else None,
+        chatter=[d(c).get("mean") for c in CHATTER_COLS],
+        sat_frac=dict(mean=sat["mean"], max=sat["max"]) if sat else None,
+        margin_min=[float(x) for x in margins.min(axis=0)] if ok.any() else None,
+        bounds_hold=float(np.mean(np.all(margins > 0, axis=1))) if ok.any() else None,
+    )
+
+
+def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, progress=False):
+    """{law: {"paper": figures, "tuned": figures}} over flights 0 … n−1."""
+    out = {}
+    for law in LAWS:
+        res = montecarlo.run(dataclasses.replace(cfg, disc=law), nominal,
+                             {"paper": paper, "tuned": tuned}, spec, n, seed=seed, settle=settle,
+                             progress=progress)
+        out[law] = {k: figures(v) for k, v in res.metrics.items()}
+    return out
+
+
+def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation: float,
+           motor_limits: bool) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) for every check of one scenario's `sat` flights."""
+    p, t = report[GATED_LAW]["paper"], report[GATED_LAW]["tuned"]
+    if t["tilt_deg"] is None:  # every flight diverged
+        return [("divergence", False, f"tuned {t['diverged']}/{t['flights']} diverged")]
+    out = [("divergence", t["diverged"] <= p["diverged"],
+            f"tuned {t['diverged']} vs paper {p['diverged']} of {t['flights']}"),
+           ("tilt", t["tilt_deg"]["max"] <= max_tilt_deg,
+            f"max {t['tilt_deg']['max']:.2f} deg, limit {max_tilt_deg:g}")]
+    ratio = [a / b if b else math.inf for a, b in zip(t["chatter"], p["chatter"])]
+    out.append(("chattering", max(ratio) <= max_chatter,
+                "U2..U4 " + ", ".join(f"{r:.2f}x" for r in ratio) + f" the paper's, "
+                f"limit {max_chatter:g}x"))
+    if motor_limits:
+        out.append(("saturation", t["sat_frac"]["max"] <= max_saturation,
+                    f"max {t['sat_frac']['max']:.4f}, limit {max_saturation:g}"))
+    out.append(("bounds", t["bounds_hold"] == 1.0,
+                f"hold on {100 * t['bounds_hold']:.2f} % of flights"))
+    return out
+
+
+def _cell(f: dict, row: str) -> str:
+    if row == "diverged":
+        lo, hi = f["divergence_ci95"]
+        return f"{f['diverged']}/{f['flights']} [{100 * lo:.2f}, {100 * hi:.2f}] %"
+    if f["rms_late_mm"] is None:
+        return "-"
+    if row == "late RMS p50/p95/p99 [mm]":
+        r = f["rms_late_mm"]
+        return f"{r['p50']:.2f} / {r['p95']:.2f} / {r['p99']:.2f}"
+    if row == "max tilt p95 / max [deg]":
+        return f"{f['tilt_deg']['p95']:.1f} / {f['tilt_deg']['max']:.1f}"
+    if row == "chattering U2/U3/U4 [N m/s]":
+        return " / ".join(f"{c:.3g}" for c in f["chatter"])
+    if row == "min margin l2/l4/l6":
+        return " / ".join(f"{c:.3g}" for c in f["margin_min"])
+    if row == "bounds hold [%]":
+        return f"{100 * f['bounds_hold']:.1f}"
+    return f"{f['sat_frac']['mean']:.4f} / {f['sat_frac']['max']:.4f}"  # saturation
+
+
+ROWS = ("diverged", "late RMS p50/p95/p99 [mm]", "max tilt p95 / max [deg]",
+        "chattering U2/U3/U4 [N m/s]", "min margin l2/l4/l6", "bounds hold [%]",
+        "saturated time mean / max")
+
+
+def table(name: str, report: dict) -> str:
+    """Side-by-side text table of one scenario: paper and tuned, with each law."""
+    cols = [(law, who) for law in LAWS for who in ("paper", "tuned")]
+    cells = [[_cell(report[law][who], row) for law, who in cols] for row in ROWS]
+    heads = [f"{who} ({law})" for law, who in cols]
+    w0 = max(len(r) for r in ROWS + (name,))
+    ws = [max(len(h), *(len(c[i]) for c in cells)) for i, h in enumerate(heads)]
+    lines = [f"{name:{w0}}  " + "  ".join(f"{h:{w}}" for h, w in zip(heads, ws))]
+    lines.append("-" * len(lines[0]))
+    lines += [f"{row:{w0}}  " + "  ".join(f"{c:{w}}" for c, w in zip(cs, ws))
+              for row, cs in zip(ROWS, cells)]
+    return "\n".join(lines)

@@ -1,0 +1,81 @@
+"""The robust tuning problem: which flights the tuner trains on, and which it is judged on.
+
+Training flight i of a scenario is flight `TRAIN_OFFSET + i` of the sweep's seed scheme
+(`tuning.montecarlo.flight_inputs`: plant drawn from the uncertainty spec, turbulence key), the
+validation flights are flights 0 … N−1 of the same scheme: disjoint from training, and
+`python -m tuning.sweep --seed S --seeds N` (same spec, horizon, scenario) re-flies them exactly.
+
+The draws are fixed for the whole run (common random numbers): every step is judged on the same
+flights, so the safeguard's "worse than the best point" is a statement about the gains, not about
+a new batch of turbulence. Generalisation is checked where it matters, on the validation flights.
+
+The failure is put inside the horizon: where the spec's onset t_fail can fall outside the late
+window [settle, horizon − ONSET_MARGIN] (or the scenario's nominal onset does), it is redrawn
+uniformly inside it (`fit_onset`), so every training and validation flight meets the failure.
+"""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+
+from dobjax import scenarios
+from dobjax.params import Config, Gains, Params
+from tuning import cost, uncertainty
+from tuning.montecarlo import flight_inputs
+
+TRAIN_OFFSET = 1 << 30  # training flights are sweep flights TRAIN_OFFSET + i: disjoint from 0…N−1
+ONSET_MARGIN = 3.0  # the failure starts at least this long before the end of the flight [s]
+
+
+def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float):
+    """The spec with t_fail inside [settle, horizon − ONSET_MARGIN] (scenarios with a failure)."""
+    if not cfg.failure:
+        return spec
+    lo, hi = settle, cfg.horizon - ONSET_MARGIN
+    if hi <= lo:
+        raise ValueError(f"--horizon {cfg.horizon:g} leaves no room for the failure after "
+                         f"--settle {settle:g} s (needs > {ONSET_MARGIN:g} s more)")
+    entries = dict(spec)
+    dist = entries.get("t_fail")
+    support = dist.support() if dist is not None else (nominal.t_fail,) * 2
+    if dist is not None and dist.relative:
+        support = tuple(nominal.t_fail * s for s in support)
+    if lo <= support[0] and support[1] <= hi:
+        return spec
+    entries["t_fail"] = uncertainty.Dist("uniform", lo, hi, False)
+    return uncertainty.canonical(entries)
+
+
+def late_window(cfg: Config, settle: float) -> float:
+    """Start of the window a scenario's tracking is judged on: `settle`, or 0 (the whole flight)
+    where nothing disturbs the flight after the set-point step (no wind, turbulence or failure,
+    as scenario 2: its late error is float rounding, its test is the step under rotor lag)."""
+    return settle if (cfg.wind or cfg.dryden or cfg.failure) else 0.0
+
+
+def scenario_spec(name: str, entries: dict, horizon: float, dt: float, settle: float,
+                  overrides: dict | None = None):
+    """(cfg with the tanh law, nominal Params, active spec, late window start) of a scenario."""
+    cfg, nominal, _ = scenarios.get(name, horizon=horizon, dt=dt, disc="tanh",
+                                    **(overrides or {}))
+    spec, _ = uncertainty.active(entries, cfg)
+    settle = late_window(cfg, settle)
+    return cfg, nominal, fit_onset(spec, cfg, nominal, settle), settle
+
+
+def draw_flights(spec, seed: int, start: int, count: int, nominal: Params):
+    """(plants with a leading flight axis, turbulence keys) of flights start … start + count − 1."""
+    idx = jnp.arange(count, dtype=jnp.int32) + start  # the sweep's index dtype
+    _, plants, keys = jax.vmap(lambda i: flight_inputs(spec, seed, i, nominal))(idx)
+    return plants, keys
+
+
+def problem(cfg: Config, cc: cost.CostConfig, nominal: Params, spec, settle: float, seed: int,
+            count: int, paper: Gains) -> cost.Problem:
+    """The training flights of one scenario, with the paper gains' reference figures on them."""
+    plants, keys = draw_flights(spec, seed, TRAIN_OFFSET, count, nominal)
+    settle = jnp.asarray(settle, dtype=jnp.zeros(()).dtype)
+    ref = jax.jit(cost.reference, static_argnums=(0, 1))(cfg, cc, nominal, plants, paper, keys,
+                                                         settle)
+    return cost.Problem(nominal, plants, keys, settle, ref)
