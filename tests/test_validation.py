@@ -4,8 +4,10 @@ import math
 import re
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 import pytest
+from helpers import tree_allclose
 
 from dobjax import scenarios, sim, simulate, simulate_batch
 from dobjax.params import validate
@@ -109,3 +111,53 @@ def test_unknown_scenario2_controller():
     with pytest.raises(ValueError) as excinfo:
         scenarios.scenario2(controller="pid")
     assert_one_line_naming(excinfo, "pid")
+
+
+# ---------------------------------------------------------------- traced inputs
+# Validation checks concrete values and only the shapes of traced ones, so the public entry points
+# compose with jax.grad and jax.vmap.
+
+GRAD_CASE = dict(horizon=0.5)
+
+
+@pytest.mark.slow  # compiling the reverse pass of the closed loop takes most of a minute
+def test_grad_of_simulate_matches_central_differences():
+    """d x(T) / d gains by reverse mode through `simulate`, against central differences of
+    `simulate` itself, along a random direction and along two single gains."""
+    cfg, params, gains = scenarios.scenario1(**GRAD_CASE)
+    key = jax.random.PRNGKey(3)
+    gains = jax.tree.map(jnp.asarray, gains)
+
+    def final_x(g):
+        return simulate(cfg, params, g, key).X[-1, 0]
+
+    grad = jax.grad(final_x)(gains)
+    rng = np.random.default_rng(0)
+    random = jax.tree.map(lambda x: jnp.asarray(rng.standard_normal(x.shape)) * x, gains)
+    unit_k0 = jax.tree.map(jnp.zeros_like, gains)._replace(k=jnp.zeros(6).at[0].set(1.0))
+    unit_l0 = jax.tree.map(jnp.zeros_like, gains)._replace(l=jnp.zeros(3).at[0].set(1.0))
+    h = 1e-5
+    for name, v in (("random", random), ("k1", unit_k0), ("l2", unit_l0)):
+        ad = sum(float(jnp.vdot(a, b)) for a, b in zip(jax.tree.leaves(grad),
+                                                        jax.tree.leaves(v), strict=True))
+        step = [jax.tree.map(lambda x, y, s=s: x + s * h * y, gains, v) for s in (1, -1)]
+        fd = (float(final_x(step[0])) - float(final_x(step[1]))) / (2 * h)
+        assert ad != 0.0 and ad == pytest.approx(fd, rel=1e-6), name
+
+
+def test_vmap_of_simulate_over_keys_equals_a_loop():
+    cfg, params, gains = scenarios.scenario1(**GRAD_CASE)
+    keys = jax.random.split(jax.random.PRNGKey(4), 3)
+    batched = jax.vmap(lambda k: simulate(cfg, params, gains, k))(keys)
+    for i in range(len(keys)):
+        one = simulate(cfg, params, gains, keys[i])
+        assert tree_allclose(jax.tree.map(lambda x, i=i: x[i], batched), one, rtol=1e-12,
+                             atol=1e-12), i
+
+
+def test_traced_gains_of_the_wrong_shape_are_still_rejected(no_compile):
+    cfg, params, gains = scenarios.scenario1(horizon=1.0)
+    bad = gains._replace(k=jnp.ones(5))
+    with pytest.raises(ValueError) as excinfo:
+        jax.grad(lambda g: simulate(cfg, params, g, jax.random.PRNGKey(0)).X[-1, 0])(bad)
+    assert_one_line_naming(excinfo, "k")
