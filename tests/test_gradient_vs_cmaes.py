@@ -12,11 +12,9 @@ import numpy as np
 import pytest
 from jax.flatten_util import ravel_pytree
 
-pytest.importorskip("cma")
-
-from dobjax import paper_gains  # noqa: E402
-from experiments import gradient_vs_cmaes as gc  # noqa: E402
-from tuning import cost, optimize  # noqa: E402
+from dobjax import paper_gains
+from experiments import gradient_vs_cmaes as gc
+from tuning import cost, optimize
 
 H, N_TRAIN, N_HELD = 0.5, 2, 3
 

@@ -1,5 +1,5 @@
 """The closed loop: RK4, equilibrium, convergence order, batching, logged diagnostics, and the
-independent float64 reference trajectory of scenario 2 (shared/truth)."""
+independent float64 reference trajectory of scenario 2 (tests/data/README.md)."""
 
 from pathlib import Path
 
@@ -13,7 +13,7 @@ from dobjax import scenarios, sim, simulate, simulate_batch, wind
 from dobjax.params import Params
 
 P = Params()
-TRUTH = Path(__file__).parents[2] / "shared" / "truth" / "scenario2_paper.npz"
+TRUTH = Path(__file__).with_name("data") / "scenario2_paper.npz"
 
 
 # ---------------------------------------------------------------- the integrator
@@ -161,9 +161,7 @@ def test_simulate_batch_over_params_equals_single_runs():
 
 
 def test_scenario2_matches_the_independent_reference_trajectory():
-    if not TRUTH.exists():
-        pytest.skip(f"reference trajectory not found at {TRUTH} (shared/ not beside the repo)")
-    ref = np.load(TRUTH)
+    ref = np.load(TRUTH)  # part of the repository: missing is a failure, never a skip
     traj = flight("scenario2", controller="paper")
     np.testing.assert_allclose(traj.t, ref["t"], rtol=0, atol=1e-9)
     assert not bool(traj.diverged)
