@@ -114,13 +114,14 @@ def hinge(x, limit):
 
 def reference(cfg: Config, cc: CostConfig, model: Params, plants: Params, paper: Gains, keys,
               settle):
-    """The paper gains' `Reference` on these flights (diverged flights left out)."""
+    """The paper gains' `Reference` on these flights (diverged flights left out; if all of them
+    diverged, J = 1 and the chattering limit is floored, so the loss stays finite)."""
     stats, diverged = batch_stats(cfg, cc, model, plants, paper, keys, settle)
     ok = ~diverged
-    n_ok = jnp.maximum(jnp.sum(ok), 1)
-    J = jnp.sum(jnp.where(ok, raw_cost(cc, stats), 0.0)) / n_ok
-    ch = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / n_ok
-    return Reference(J, ch)
+    n_ok = jnp.sum(ok)
+    J = jnp.sum(jnp.where(ok, raw_cost(cc, stats), 0.0)) / jnp.maximum(n_ok, 1)
+    ch = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / jnp.maximum(n_ok, 1)
+    return Reference(jnp.where(n_ok > 0, J, 1.0), jnp.maximum(ch, 1e-9))
 
 
 def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):

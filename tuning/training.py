@@ -9,9 +9,10 @@ The draws are fixed for the whole run (common random numbers): every step is jud
 flights, so the safeguard's "worse than the best point" is a statement about the gains, not about
 a new batch of turbulence. Generalisation is checked where it matters, on the validation flights.
 
-The failure is put inside the horizon: where the spec's onset t_fail can fall outside the late
-window [settle, horizon − ONSET_MARGIN] (or the scenario's nominal onset does), it is redrawn
-uniformly inside it (`fit_onset`), so every training and validation flight meets the failure.
+The failure is put inside the horizon: where the spec's onset t_fail can fall outside
+[settle, settle + ONSET_SPAN·(horizon − settle)] (or the scenario's nominal onset does), it is
+redrawn uniformly inside it (`fit_onset`), so every training and validation flight meets the
+failure inside its late window and flies the last 30 % of that window after it.
 """
 
 from __future__ import annotations
@@ -25,17 +26,15 @@ from tuning import cost, uncertainty
 from tuning.montecarlo import flight_inputs
 
 TRAIN_OFFSET = 1 << 30  # training flights are sweep flights TRAIN_OFFSET + i: disjoint from 0…N−1
-ONSET_MARGIN = 3.0  # the failure starts at least this long before the end of the flight [s]
+ONSET_SPAN = 0.7  # the failure starts within the first 70 % of the late window
 
 
 def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float):
-    """The spec with t_fail inside [settle, horizon − ONSET_MARGIN] (scenarios with a failure)."""
+    """The spec with t_fail inside [settle, settle + ONSET_SPAN (horizon − settle)], where the
+    scenario has a failure; settle < horizon."""
     if not cfg.failure:
         return spec
-    lo, hi = settle, cfg.horizon - ONSET_MARGIN
-    if hi <= lo:
-        raise ValueError(f"--horizon {cfg.horizon:g} leaves no room for the failure after "
-                         f"--settle {settle:g} s (needs > {ONSET_MARGIN:g} s more)")
+    lo, hi = settle, settle + ONSET_SPAN * (cfg.horizon - settle)
     entries = dict(spec)
     dist = entries.get("t_fail")
     support = dist.support() if dist is not None else (nominal.t_fail,) * 2
