@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -165,6 +166,84 @@ def test_metrics_match_a_stored_trajectory(runs):
     expect.update(zip(flight_metrics.MARGIN_COLS, margins, strict=True))
     for name, value in expect.items():
         assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-12), name
+
+
+# ---------------------------------------------------------------- interrupted and resumed sweeps
+
+
+def _interrupt_after(monkeypatch, last: int, flown: list):
+    """Make the sweep die (KeyboardInterrupt, as from a kill) right after chunk `last` is saved;
+    every chunk saved is appended to `flown`."""
+    real = sweep_io.ChunkStore.save
+
+    def save(self, c, draws, metrics):
+        real(self, c, draws, metrics)
+        flown.append(c)
+        if c == last:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(sweep_io.ChunkStore, "save", save)
+
+
+def _resume_argv(runs, out, *extra):
+    """The arguments of run "c" (12 flights in 3 chunks of 4) into `out`."""
+    second = runs["c"].parent / "baseline_gains.yaml"
+    return ARGS + ["--compare", str(second), "--chunk", "4", "--out", str(out), *extra]
+
+
+@pytest.mark.parametrize("last", [0, 2])
+def test_killed_sweep_resumes_to_bitwise_identical_outputs(runs, tmp_path, monkeypatch, last):
+    """Killed after chunk 0 (two to go) or after the last chunk (results not yet written): the
+    resumed run flies only the missing chunks and writes what an uninterrupted run writes."""
+    out, flown = tmp_path / "killed", []
+    with monkeypatch.context() as patch:
+        _interrupt_after(patch, last, flown)
+        with pytest.raises(KeyboardInterrupt):
+            sweep.main(_resume_argv(runs, out))
+    assert flown == list(range(last + 1)) and not (out / "flights.csv").exists()
+    flown.clear()
+    _interrupt_after(monkeypatch, -1, flown)  # count only
+    assert sweep.main(_resume_argv(runs, out, "--resume")) == 0
+    assert flown == list(range(last + 1, 3))
+    for name in ("flights.csv", "summary.json"):
+        assert (out / name).read_bytes() == (runs["c"] / name).read_bytes(), name
+    run = json.loads((out / "run.json").read_text())
+    assert run["chunks_resumed"] == last + 1 and run["flights_flown"] == 2 * 4 * (2 - last)
+
+
+@pytest.mark.parametrize("change, named", [(["--seed", "1"], "seed: 0 there, 1 now"),
+                                           (["--batch", "2"], "batch"),
+                                           ("gains file edited", "gains_values.baseline_gains.k")])
+def test_resume_refuses_a_different_sweep(runs, tmp_path, capsys, change, named):
+    out = tmp_path / "done"
+    shutil.copytree(runs["c"], out)
+    before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    argv = _resume_argv(runs, out, "--resume")
+    if change == "gains file edited":
+        edited = tmp_path / "gains" / "baseline_gains.yaml"
+        edited.parent.mkdir()
+        save_gains(edited, scenarios.baseline_gains()._replace(k=np.full(6, 2.0)))
+        argv[argv.index("--compare") + 1] = str(edited)
+    else:
+        argv += change
+    with pytest.raises(SystemExit) as exc:
+        cli_errors(lambda: sweep.main(argv))
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and err.count("\n") == 1 and named in err, err
+    assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+
+
+def test_fresh_run_removes_the_outputs_of_an_earlier_one(runs, tmp_path, monkeypatch):
+    """A new sweep (another seed) into a folder of finished results, killed after its first chunk:
+    no result file of the old sweep is left, and only the new sweep's chunk is stored."""
+    out = tmp_path / "reused"
+    shutil.copytree(runs["c"], out)
+    _interrupt_after(monkeypatch, 0, [])
+    with pytest.raises(KeyboardInterrupt):
+        sweep.main(_resume_argv(runs, out, "--seed", "1"))
+    left = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    assert left == ["chunks/00000.npz", "sweep.json"]
+    assert json.loads((out / "sweep.json").read_text())["seed"] == 1
 
 
 BAD_SPECS = {

@@ -1,12 +1,16 @@
-"""Atomic file writes and the one-line-error convention of the command-line tools."""
+"""Atomic file writes, strict JSON and the one-line-error convention of the command-line tools."""
 
 from __future__ import annotations
 
 import contextlib
+import json
+import math
 import os
 import sys
 import tempfile
 from pathlib import Path
+
+import numpy as np
 
 
 def _umask() -> int:
@@ -30,6 +34,30 @@ def write_atomic(path, data: str | bytes) -> None:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+def plain(obj):
+    """`obj` as JSON-ready Python: mappings → dicts, arrays and sequences → lists, NumPy scalars →
+    Python numbers, and every non-finite float → None (JSON has no NaN; the document that holds a
+    None says why it is missing)."""
+    if isinstance(obj, dict):
+        return {str(k): plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [plain(v) for v in obj]
+    if hasattr(obj, "__array__") and not isinstance(obj, np.generic):  # NumPy or JAX array
+        return plain(np.asarray(obj).tolist())
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if math.isfinite(obj) else None
+    return obj
+
+
+def to_json(obj) -> str:
+    """Strict JSON text of `plain(obj)` (indent 2, trailing newline): never NaN or Infinity."""
+    return json.dumps(plain(obj), indent=2, allow_nan=False) + "\n"
 
 
 def read_yaml(path, error: type[ValueError]):

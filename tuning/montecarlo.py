@@ -87,20 +87,37 @@ class Result(NamedTuple):
     chunk: int  # flights per jitted call, as used
 
 
+def chunk_size(n: int, chunk: int, batch: int, devices: int) -> int:
+    """Flights per jitted call: `chunk` rounded up to a multiple of batch × devices, and down to
+    what n flights need."""
+    unit = batch * devices
+    return -(-min(chunk, n) // unit) * unit
+
+
 def run(cfg: Config, nominal: Params, gains_sets: dict, spec, n: int, *, seed: int = 0,
         chunk: int = 256, batch: int = 16, settle: float = 10.0, mesh: Mesh | None = None,
-        progress: bool = False) -> Result:
+        progress: bool = False, store=None) -> Result:
     """Fly n flights per gains set on the same draws; chunked, sharded over `mesh`'s batch axis.
 
     `batch` flights are vmapped together on a device (results depend on it in the last bits);
-    `chunk` (rounded up to a multiple of batch × devices, down to what n needs) changes nothing
-    but memory and speed.
+    `chunk` (see `chunk_size`) changes nothing but memory and speed.
+
+    `store` (e.g. `tuning.sweep_io.ChunkStore`) makes a run resumable: chunk c is loaded with
+    `store.load(c)` when `store.has(c)`, otherwise flown and handed to `store.save(c, draws,
+    metrics)` as soon as it is done; every process must see the same stored chunks.
     """
     from tqdm import tqdm
 
     mesh = make_mesh() if mesh is None else mesh
-    unit = batch * mesh.devices.size
-    chunk = -(-min(chunk, n) // unit) * unit
+    chunk = chunk_size(n, chunk, batch, mesh.devices.size)
+    starts = range(0, n, chunk)
+    done = np.array([store is not None and store.has(c) for c in range(len(starts))])
+    if store is not None and jax.process_count() > 1:
+        from jax.experimental import multihost_utils
+
+        if np.any(multihost_utils.process_allgather(done) != done):
+            raise ValueError("the processes see different stored chunks (--out must be one "
+                             "folder shared by every process)")
     fn = _chunk_fn(cfg, spec, float(settle), mesh, batch)
     dtype = jnp.zeros(()).dtype  # float32, or float64 under jax_enable_x64
 
@@ -111,15 +128,26 @@ def run(cfg: Config, nominal: Params, gains_sets: dict, spec, n: int, *, seed: i
     seed_g = _global(np.uint32(seed), NamedSharding(mesh, P()))
     parts = {k: [] for k in gains_sets}
     draws = []
-    bar = tqdm(range(0, n, chunk), unit="chunk", disable=not progress or jax.process_index() != 0,
+    bar = tqdm(total=len(starts), initial=int(done.sum()), unit="chunk",
+               disable=not progress or jax.process_index() != 0,
                desc=f"{n} flights x {len(gains_sets)} gains")
-    for start in bar:
-        idx = _global(np.arange(start, start + chunk, dtype=np.int32),
-                      NamedSharding(mesh, P("batch")))
-        for label, g in gains_g.items():
-            d, m = _host(fn(idx, seed_g, nominal_g, g))
-            parts[label].append(m)
+    for c, start in enumerate(starts):
+        if done[c]:
+            d, ms = store.load(c)
+        else:
+            idx = _global(np.arange(start, start + chunk, dtype=np.int32),
+                          NamedSharding(mesh, P("batch")))
+            ms = {}
+            for label, g in gains_g.items():
+                d, ms[label] = _host(fn(idx, seed_g, nominal_g, g))
+            if store is not None:
+                store.save(c, d, ms)
+            bar.update()
         draws.append(d)
+        for label in gains_sets:
+            parts[label].append(ms[label])
+    bar.close()
+
     def cat(chunks):  # drop the padding of the last chunk
         return {k: np.concatenate([c[k] for c in chunks])[:n] for k in chunks[0]}
 

@@ -10,6 +10,8 @@ from tuning.flight_metrics import DEFINITIONS, MARGIN_COLS, METRICS
 from tuning.montecarlo import Result
 
 Z95 = 1.959963984540054  # two-sided 95 % standard-normal quantile
+NULL = ("no value: every flight of that gains set (or pair) diverged, leaving nothing to "
+        "describe (see diverged, flights_both_healthy), or the value is not finite")
 
 
 def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
@@ -31,8 +33,9 @@ def describe(x) -> dict | None:
 
 
 def summarize(result: Result, meta: dict) -> dict:
-    """The summary.json document: deterministic (no timings) for the same inputs."""
-    out = dict(meta, definitions=DEFINITIONS, gains={})
+    """The summary.json document: deterministic (no timings) for the same inputs; write it with
+    `tuning.io.to_json` (a missing value is null, and `definitions.null` says why)."""
+    out = dict(meta, definitions=DEFINITIONS | {"null": NULL}, gains={})
     for label, m in result.metrics.items():
         n, div = len(m["diverged"]), m["diverged"].astype(bool)
         k = int(div.sum())

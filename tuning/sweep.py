@@ -31,20 +31,21 @@ writes the outputs. On CPU-only hosts the cross-host gather uses gloo collective
 from __future__ import annotations
 
 import argparse
-import json
+import dataclasses
+import math
 import time
 from pathlib import Path
 
 import jax
 import jax.numpy as jnp
 
+from dobjax.metrics import T_SKIP
 from dobjax.params import validate
-from tuning import uncertainty
-from tuning.constraints import T_SKIP
-from tuning.montecarlo import make_mesh, run
+from tuning import sweep_io, uncertainty
+from tuning.io import to_json, write_atomic
+from tuning.montecarlo import chunk_size, make_mesh, run
 from tuning.stats import summarize
 from tuning.sweep_figures import figures
-from tuning.sweep_io import flights_csv, read_flights
 
 DEFAULT_SPEC = Path(__file__).with_name("default_uncertainty.yaml")
 
@@ -67,6 +68,8 @@ def _parser() -> argparse.ArgumentParser:
                     help="flights vmapped together per device (fixes the last bits of results)")
     ap.add_argument("--devices", type=int, help="use the first N devices (default all)")
     ap.add_argument("--out", help="output folder (required unless --replot)")
+    ap.add_argument("--resume", action="store_true",
+                    help="keep the chunks an interrupted run of the same sweep left in --out")
     ap.add_argument("--replot", metavar="DIR", help="only redraw the figures of DIR/flights.csv")
     ap.add_argument("--no-figures", action="store_true")
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -84,22 +87,45 @@ def _label(spec: str, taken=()) -> str:
 
 
 def _replot(folder: Path) -> int:
-    from tuning.io import write_atomic
-
-    result = read_flights(folder / "flights.csv")
+    result = sweep_io.read_flights(folder / "flights.csv")
     spec = tuple((p, None) for p in uncertainty.PARAMS if p in result.draws)
     for name, data in figures(result, spec).items():
         write_atomic(folder / name, data)
     return 0
 
 
+def _check_args(args) -> None:
+    """Every flag that needs no JAX: one-line ValueError naming the flag."""
+    if args.out is None:
+        raise ValueError("--out is required")
+    for name in ("seeds", "chunk", "batch", "devices", "num_processes"):
+        v = getattr(args, name)
+        if v is not None and v < 1:
+            raise ValueError(f"--{name.replace('_', '-')} must be a positive integer, got {v}")
+    if args.seed < 0:
+        raise ValueError(f"--seed must be non-negative, got {args.seed}")
+    if args.horizon is not None and not (math.isfinite(args.horizon) and args.horizon > 0):
+        raise ValueError(f"--horizon must be a positive number of seconds, got {args.horizon:g}")
+    if args.settle is not None and not math.isfinite(args.settle):
+        raise ValueError(f"--settle must be a finite number of seconds, got {args.settle:g}")
+    if args.process_id is not None:
+        if not args.distributed:
+            raise ValueError("--process-id needs --distributed")
+        n = args.num_processes
+        if args.process_id < 0 or (n is not None and args.process_id >= n):
+            top = "" if n is None else f" and below --num-processes {n}"
+            raise ValueError(f"--process-id must be non-negative{top}, got {args.process_id}")
+    if (args.num_processes is not None or args.coordinator) and not args.distributed:
+        raise ValueError("--num-processes and --coordinator need --distributed")
+
+
 def main(argv=None) -> int:
-    """Validate everything, fly, then write flights.csv, summary.json, run.json and figures."""
+    """Validate everything, open --out, fly (each chunk saved as it finishes), then write
+    flights.csv, summary.json, run.json and the figures."""
     args = _parser().parse_args(argv)
     if args.replot:
         return _replot(Path(args.replot))
-    if args.out is None:
-        raise ValueError("--out is required")
+    _check_args(args)
     if args.x64:
         jax.config.update("jax_enable_x64", True)
     if args.distributed:
@@ -107,14 +133,7 @@ def main(argv=None) -> int:
         jax.distributed.initialize(args.coordinator, args.num_processes, args.process_id)
     from dobjax import scenarios
     from tuning.gains_io import resolve_gains
-    from tuning.io import write_atomic
 
-    for name in ("seeds", "chunk", "batch", "devices"):
-        v = getattr(args, name)
-        if v is not None and v < 1:
-            raise ValueError(f"--{name} must be a positive integer, got {v}")
-    if args.seed < 0:
-        raise ValueError(f"--seed must be non-negative, got {args.seed}")
     overrides = {} if args.horizon is None else {"horizon": args.horizon}
     cfg, nominal, default_gains = scenarios.get(args.scenario, **overrides)
     settle = min(10.0, cfg.horizon / 2) if args.settle is None else args.settle
@@ -129,33 +148,44 @@ def main(argv=None) -> int:
     for g in gains_sets.values():
         validate(cfg, nominal, g)
     mesh = make_mesh(args.devices)
-    out = Path(args.out)
-
-    t0 = time.perf_counter()
-    result = run(cfg, nominal, gains_sets, spec, args.seeds, seed=args.seed, chunk=args.chunk,
-                 batch=args.batch, settle=settle, mesh=mesh, progress=not args.quiet)
-    wall = time.perf_counter() - t0
-    if jax.process_index() != 0:
-        return 0
+    devices = int(mesh.devices.size)
+    chunk = chunk_size(args.seeds, args.chunk, args.batch, devices)
     meta = dict(scenario=args.scenario, flights=args.seeds, seed=args.seed, horizon_s=cfg.horizon,
                 dt_s=cfg.dt, disc=cfg.disc, settle_s=settle, t_skip_s=T_SKIP, batch=args.batch,
                 dtype=str(jnp.zeros(()).dtype), gains_sources={k: s for k, s in zip(
                     gains_sets, [args.gains] + ([args.compare] if args.compare else []))},
                 uncertainty=uncertainty.spec_dict(spec), inactive=inactive)
-    files = {"flights.csv": flights_csv(result, spec),
-             "summary.json": json.dumps(summarize(result, meta), indent=2) + "\n"}
-    flights = args.seeds * len(gains_sets)
-    files["run.json"] = json.dumps(dict(
-        wall_s=wall, flights_per_s=flights / wall, flights_flown=flights, chunk=result.chunk,
-        devices=int(mesh.devices.size), processes=jax.process_count(),
-        backend=jax.default_backend(), jax=jax.__version__,
-        date=time.strftime("%Y-%m-%dT%H:%M:%S%z")), indent=2) + "\n"
+    # Everything a flight depends on (and the chunking and device count, which fix its last bits).
+    identity = dict(meta, config=dataclasses.asdict(cfg), nominal=nominal._asdict(),
+                    gains_values={k: g._asdict() for k, g in gains_sets.items()},
+                    chunk=chunk, devices=devices)
+    out, writer = Path(args.out), jax.process_index() == 0
+    if writer:
+        sweep_io.prepare_out(out)
+        sweep_io.start(out, identity, args.resume)
+    store = sweep_io.ChunkStore(out, reuse=args.resume, write=writer)
+
+    t0 = time.perf_counter()
+    result = run(cfg, nominal, gains_sets, spec, args.seeds, seed=args.seed, chunk=args.chunk,
+                 batch=args.batch, settle=settle, mesh=mesh, progress=not args.quiet, store=store)
+    wall = time.perf_counter() - t0
+    if not writer:
+        return 0
+    files = {"flights.csv": sweep_io.flights_csv(result, spec),
+             "summary.json": to_json(summarize(result, meta))}
+    resumed = sum(min(chunk, args.seeds - c * chunk) for c in store.loaded)
+    flown = (args.seeds - resumed) * len(gains_sets)
+    files["run.json"] = to_json(dict(
+        wall_s=wall, flights_per_s=flown / wall, flights_flown=flown,
+        chunks_resumed=len(store.loaded), chunk=result.chunk, devices=devices,
+        processes=jax.process_count(), backend=jax.default_backend(), jax=jax.__version__,
+        date=time.strftime("%Y-%m-%dT%H:%M:%S%z")))
     if not args.no_figures:
         files.update(figures(result, spec))
     for name, data in files.items():
         write_atomic(out / name, data)
     if not args.quiet:
-        print(f"{flights} flights in {wall:.1f} s ({flights / wall:.1f} flights/s) -> {out}")
+        print(f"{flown} flights in {wall:.1f} s ({flown / wall:.1f} flights/s) -> {out}")
     return 0
 
 

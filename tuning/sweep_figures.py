@@ -9,6 +9,8 @@ import numpy as np
 from tuning import uncertainty
 from tuning.montecarlo import Result
 
+FIGURE_FILES = ("hist_errors.png", "error_vs_params.png", "compare.png")  # what `figures` may draw
+
 
 def _png(fig) -> bytes:
     buf = io.BytesIO()
