@@ -118,7 +118,7 @@ U_SCALE = (22.0, 0.2, 0.2, 0.2)  # effort normalisation [N, N m, N m, N m]
 
 
 def bound_temperature(gains: Gains, sm: Smoothing):
-    """τ_j = bound_rel · l_j (3,), held constant; floored so that l_j = 0 (the baseline) is finite."""
+    """τ_j = bound_rel · l_j (3,), held constant; floored so that l_j = 0 (baseline) is finite."""
     return jax.lax.stop_gradient(sm.bound_rel * jnp.maximum(jnp.asarray(gains.l), 1e-6))
 
 

@@ -1,0 +1,130 @@
+"""The README's headline: robust tuning over scenarios 1, 2 and 3, gated, with figures.
+
+    python -m experiments.tune_robust [--out DIR] [--plots-only] [TUNER FLAGS ...]
+
+Runs `python -m tuning.optimize` with `HEADLINE` (any extra flag is passed on and overrides it)
+and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then draws from what it wrote:
+`cost_curve.png` (training loss, objective and each penalty per step), `gate.png` (the validation
+gate's figures, paper vs tuned, per scenario, `sat` law) and, per scenario, `SCEN_flight0.png`
+(validation flight 0 flown with both gain sets: position errors, attitude, controls).
+`--plots-only` redraws the figures from DIR without tuning. DIR defaults to results/tuning.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+from pathlib import Path
+
+import jax
+import numpy as np
+import yaml
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from dobjax import simulate
+from experiments import plotting as pl
+from tuning import optimize, training, uncertainty
+from tuning.gains_io import load_gains, resolve_gains
+from tuning.io import cli_errors
+
+HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
+            "--seeds", "8", "--horizon", "25", "--steps", "20", "--validate", "512"]
+PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
+
+
+def cost_curve(history, path):
+    fig = Figure(figsize=(7, 4), layout="constrained", dpi=110)
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    steps = [h["step"] for h in history]
+    ax.semilogy(steps, [h["loss"] for h in history], "k-o", ms=3, label="loss")
+    ax.semilogy(steps, [h["objective"] for h in history], label="objective (× paper)")
+    for p in PENALTIES:
+        ax.semilogy(steps, [max(h.get(p, 0.0), 1e-6) for h in history], lw=1,
+                    label=p.replace("pen_", "penalty: "))
+    rejected = [h["step"] for h in history if not h["accepted"]]
+    if rejected:
+        ax.plot(rejected, [history[s]["loss"] for s in rejected], "rx", label="rejected step")
+    ax.set_ylim(bottom=1e-6)
+    ax.set_xlabel("optimizer step")
+    ax.set_ylabel("relative to the paper gains")
+    ax.grid(True, alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    ax.set_title("Robust tuning: training loss on the fixed training flights")
+    pl.save(fig, path)
+
+
+GATE_BARS = (("late RMS p50 [mm]", lambda f: f["rms_late_mm"]["p50"]),
+             ("late RMS p99 [mm]", lambda f: f["rms_late_mm"]["p99"]),
+             ("max tilt p95 [deg]", lambda f: f["tilt_deg"]["p95"]),
+             ("chattering U3 [N m/s]", lambda f: f["chatter"][1]),
+             ("diverged [%]", lambda f: 100 * f["diverged"] / f["flights"]))
+
+
+def gate_figure(validation: dict, path):
+    """Bars of the gate's `sat` figures, paper vs tuned, one panel per figure, per scenario."""
+    names = list(validation)
+    fig = Figure(figsize=(3.2 * len(GATE_BARS), 3.4), layout="constrained", dpi=110)
+    FigureCanvasAgg(fig)
+    x = np.arange(len(names))
+    for ax, (title, get) in zip(fig.subplots(1, len(GATE_BARS)), GATE_BARS, strict=True):
+        for i, (who, color) in enumerate((("paper", "tab:gray"), ("tuned", "tab:blue"))):
+            ax.bar(x + 0.4 * (i - 0.5), [get(validation[n]["sat"][who]) for n in names], 0.4,
+                   color=color, label=who)
+        ax.set_xticks(x, names, fontsize=8)
+        ax.set_title(title, fontsize=9)
+        ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.suptitle("Validation gate, fresh flights, sat law")
+    pl.save(fig, path)
+
+
+def flight_figures(prov: dict, paper, tuned, out: Path):
+    """Validation flight 0 of each scenario, both gain sets, `sat` law."""
+    entries = uncertainty.load_spec(prov["spec"])
+    entries = uncertainty.apply_overrides(entries, prov["vary"])
+    for name in prov["scenario"]:
+        cfg, nominal, spec, _ = training.scenario_spec(name, entries, prov["horizon"], prov["dt"],
+                                                       prov["settle"])
+        cfg = dataclasses.replace(cfg, disc="sat")
+        plants, keys = training.draw_flights(spec, prov["seed"], 0, 1, nominal)
+        plant = jax.tree.map(lambda a: a[0], plants)
+        curves = [pl.Curve(pl.Line(who, label, {"color": color}),
+                           jax.tree.map(np.asarray, simulate(cfg, plant, g, keys[0],
+                                                             model_params=nominal)),
+                           np.asarray(nominal.x1d), np.asarray(nominal.x5d))
+                  for who, g, label, color in (("paper", paper, "paper gains", "tab:gray"),
+                                               ("tuned", tuned, "tuned gains", "tab:blue"))]
+        for kind, what in ((pl.POSITION_ERRORS, "position"), (pl.ATTITUDE, "attitude"),
+                           (pl.CONTROLS, "controls")):
+            pl.save(pl.figure(kind, curves, f"{name}, validation flight 0 (sat): {what}"),
+                    out / f"{name}_flight0_{what}.png")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="results/tuning", help="output folder")
+    ap.add_argument("--plots-only", action="store_true", help="only redraw the figures")
+    args, tuner_flags = ap.parse_known_args(argv)
+    out = Path(args.out)
+    gains_file, history = out / "tuned_gains.yaml", out / "history.json"
+    if not args.plots_only:
+        rc = optimize.main(HEADLINE + tuner_flags + ["--out", str(gains_file), "--history",
+                                                     str(history)])
+        if rc:
+            return rc
+    if not gains_file.is_file():
+        raise ValueError(f"{gains_file}: no tuned gains to plot (the gate rejected them, or "
+                         f"the tuner has not run)")
+    prov = yaml.safe_load(gains_file.read_text())["provenance"]
+    cost_curve(json.loads(history.read_text()), out / "cost_curve.png")
+    gate_figure(prov["validation"], out / "gate.png")
+    flight_figures(prov, resolve_gains("paper"), load_gains(gains_file), out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli_errors(main))
