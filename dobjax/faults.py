@@ -64,7 +64,7 @@ def actuate(U, t, params: Params, failure: bool, smooth: bool):
 
 
 def failure_matrix(lam, params: Params):
-    """Eq (17): Ū = Mix · diag(λ, 1, 1, 1) · Mix⁻¹ U (DESIGN.md §3.7). (4, 4)"""
+    """Eq (17): Ū = Mix · diag(λ, 1, 1, 1) · Mix⁻¹ U (docs/corrections.md §7). (4, 4)"""
     M = mixer(params)
     eff = jnp.stack([jnp.asarray(lam), 1.0, 1.0, 1.0])
     return M @ (eff[:, None] * jnp.linalg.inv(M))
@@ -76,5 +76,7 @@ def apply_failure(U, t, params: Params):
 
 
 def lag_rate(U_act, U_cmd, params: Params):
-    """Rotor lag U̇_act = p (U_cmd − U_act), unity DC gain, pole p = 20 rad/s (DESIGN.md §3.6)."""
+    """Rotor lag U̇_act = p (U_cmd − U_act), unity DC gain, pole p = 20 rad/s.
+
+    Scenario 2's τ = 20 read as a pole (docs/corrections.md §6)."""
     return params.lag_pole * (U_cmd - U_act)

@@ -2,7 +2,7 @@
 
 Time runs as nested scans (segments → logged blocks → steps) under `jax.checkpoint`; `fold` lets a
 caller reduce the logged samples on the fly (the tuner's cost) so nothing of length T is stored.
-Dryden noise and the failure switch are held constant within a step (DESIGN.md §4).
+Dryden noise and the failure switch are held constant within a step (docs/values.md).
 
 Discrete-time control (`Config.control_rate` > 0, period P = `control_every` RK4 steps): at
 t_j = j·P the controller measures Y_j = X(t_j) (+ sensor noise), computes U_j and d̂_j, and
@@ -32,7 +32,7 @@ from dobjax import model as dynamics
 from dobjax.controller import CtrlState
 from dobjax.params import Config, Gains, Params, validate
 
-MAX_TILT = 1.4  # |φ|, |θ| beyond this [rad] counts as diverged (DESIGN.md §6)
+MAX_TILT = 1.4  # |φ|, |θ| beyond this [rad] counts as diverged (docs/values.md)
 # Sensor noise of sample j is normal(fold_in(fold_in(key, SENSOR_STREAM), j)); the Dryden noise
 # uses fold_in(key, i) with i = step // noise_every < 2^31 − 1 for any horizon below ~6 years:
 # the two streams never share a key.
