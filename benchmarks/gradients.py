@@ -23,6 +23,7 @@ import numpy as np
 
 from dobjax import scenarios
 from tuning import cost, optimize
+from tuning.io import check_flags, cli_errors
 
 
 def compiled(fn, theta, keys, cfg, cc, params, gains):
@@ -89,6 +90,7 @@ def main(argv=None) -> None:
                     help="every (horizon, seeds) pair; default: horizons at the first seed count, "
                          "seed counts at the first horizon")
     args = ap.parse_args(argv)
+    check_flags(args, positive=("horizons", "seeds", "repeat"))
     print(f"machine: {platform.platform()}, {os.cpu_count()} CPUs, jax {jax.__version__}, "
           f"backend {jax.default_backend()}, dtype float32")
     if args.memory_only:
@@ -127,4 +129,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(cli_errors(main))

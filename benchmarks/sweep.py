@@ -16,6 +16,8 @@ import os
 import sys
 import time
 
+from tuning.io import check_flags, cli_errors
+
 
 def _grid(max_devices: int):
     """(devices, batch, chunk): batch sweep, chunk sweep, then device sweep."""
@@ -32,6 +34,7 @@ def main(argv=None) -> int:
     ap.add_argument("--max-devices", type=int, default=4)
     ap.add_argument("--scenario", default="scenario1")
     args = ap.parse_args(argv)
+    check_flags(args, positive=("flights", "horizon", "max_devices"))
     if "jax" in sys.modules:
         raise SystemExit("benchmarks.sweep must start before JAX is imported")
     flag = f"--xla_force_host_platform_device_count={args.max_devices}"
@@ -66,4 +69,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    raise SystemExit(cli_errors(main))

@@ -20,6 +20,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from tuning.io import check_flags, cli_errors
+
 
 def cpu_model() -> str:
     """The CPU's model name where the OS says it (Linux), else `platform.processor()`."""
@@ -98,6 +100,7 @@ def main(argv=None) -> int:
     ap.add_argument("--platform", default="cpu", help="jax platform (default cpu)")
     ap.add_argument("--x64", action="store_true", help="float64 (default float32)")
     args = ap.parse_args(argv)
+    check_flags(args, positive=("horizon", "batches", "repeats"))
     jax.config.update("jax_platforms", args.platform)
     jax.config.update("jax_enable_x64", args.x64)
 
@@ -142,4 +145,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cli_errors(main))

@@ -2,10 +2,10 @@
 
 `control` returns the commanded inputs U = [U1, U2, U3, U4] and the time derivative of the
 controller's own state (six command filters, seven compensators, the DOB). Corrections of
-DESIGN.md §3 are applied: eqs (45) and (63) use the filter *rates* v̂̇1 and v̂̇3.
+docs/corrections.md are applied (§2, §3): eqs (45) and (63) use the filter *rates* v̂̇1 and v̂̇3.
 
-The baseline of ref. [32] (DESIGN.md §5) is the same law with no discontinuous terms and no
-reference prefilters H1, H5: the set-point enters directly with zero derivative.
+The baseline of ref. [32] (docs/corrections.md §10) is the same law with no discontinuous terms
+and no reference prefilters H1, H5: the set-point enters directly with zero derivative.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def solve2(A, b):
 
 
 def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
-    """H1, H5 at rest at the initial outputs; everything else 0; d̂(0) = 0 (DESIGN.md §4)."""
+    """H1, H5 at rest at the initial outputs; everything else 0; d̂(0) = 0 (docs/values.md)."""
     zero = jnp.zeros(2, dtype=X0.dtype)
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]

@@ -21,7 +21,7 @@ DOB_ROWS = np.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, 
 
 
 def rotation(phi, theta, psi):
-    """Body-to-inertial rotation, eq (1) with R(3,1) = −sθ (ZYX; DESIGN.md §3.4)."""
+    """Body-to-inertial rotation, eq (1) with R(3,1) = −sθ (ZYX; docs/corrections.md §4)."""
     cf, sf, ct, st, cp, sp = (jnp.cos(phi), jnp.sin(phi), jnp.cos(theta), jnp.sin(theta),
                               jnp.cos(psi), jnp.sin(psi))
     return jnp.array([
@@ -55,7 +55,8 @@ def plant(X, U, force, params: Params):
 
 
 def terms(X, params: Params):
-    """The blocks of eq (26) that depend on the state only, g6(1,1) = cφ cθ / m (DESIGN.md §3.1).
+    """The blocks of eq (26) that depend on the state only, g6(1,1) = cφ cθ / m
+    (docs/corrections.md §1).
 
     g2 = U1 · `g2u`, since g2 is the only block that depends on an input.
     """

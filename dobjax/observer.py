@@ -21,5 +21,5 @@ def rate(z, X, U, Ld, params: Params):
 
 
 def initial_state(X0, Ld, params: Params):
-    """z(0) such that d̂(0) = 0 (DESIGN.md §4)."""
+    """z(0) such that d̂(0) = 0 (docs/values.md)."""
     return -Ld * model.Bd_pinv(X0, params)

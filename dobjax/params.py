@@ -1,8 +1,8 @@
 """Plant parameters, controller gains and the static run configuration.
 
-Three kinds of object (DESIGN.md §2): `Params` and `Gains` are pytrees of float leaves that may be
-differentiated or swept; `Config` is static and resolved once in Python.  Values are Table 1 and
-Table 4 of the paper plus the choices of DESIGN.md §4.
+Three kinds of object (docs/architecture.md): `Params` and `Gains` are pytrees of float leaves
+that may be differentiated or swept; `Config` is static and resolved once in Python. Values are
+Table 1 and Table 4 of the paper plus the choices of docs/values.md.
 """
 
 from __future__ import annotations
@@ -17,7 +17,8 @@ import numpy as np
 
 
 class Params(NamedTuple):
-    """Plant, environment and scenario parameters (Table 1, DESIGN.md §3–4). SI units throughout.
+    """Plant, environment and scenario parameters (Table 1, docs/corrections.md, docs/values.md).
+    SI units throughout.
 
     Default sensor noise `noise_std`, one standard deviation per control sample: position 2 cm
     (RTK-GNSS: ~1 cm + 1 ppm horizontal, about twice that vertical, e.g. u-blox ZED-F9P; motion
@@ -44,10 +45,10 @@ class Params(NamedTuple):
     gust2: jnp.ndarray = np.array([-8.0, -8.0, -4.0])  # (3,) gust level after the second ramp [m/s]
     gust_t: jnp.ndarray = np.array([10.0, 15.0, 20.0, 25.0])  # (4,) ramp start/end times [s]
     W6: float = 20.0  # Dryden wind speed at 6 m, eq 14 [m/s]
-    V_min: float = 1.0  # floor of the Dryden speed V, DESIGN.md §3.9 [m/s]
+    V_min: float = 1.0  # floor of the Dryden speed V, docs/corrections.md §9 [m/s]
     lam: float = 0.6  # front-rotor effectiveness after failure, eq 17 [-]
     t_fail: float = 30.0  # failure onset [s]
-    lag_pole: float = 20.0  # rotor-lag pole, DESIGN.md §3.6 [rad/s]
+    lag_pole: float = 20.0  # rotor-lag pole, docs/corrections.md §6 [rad/s]
     x1d: jnp.ndarray = np.array([0.8, 0.8])  # (2,) horizontal set-point [m]
     x5d: jnp.ndarray = np.array([10.5, math.radians(30.0)])  # (2,) altitude [m], heading [rad]
     z0: float = 10.0  # initial altitude [m]
@@ -68,7 +69,7 @@ class Gains(NamedTuple):
 
 
 def paper_gains() -> Gains:
-    """Table 4, with ε = 0.3 (DESIGN.md §4)."""
+    """Table 4, with ε = 0.3 (docs/values.md)."""
     return Gains(
         k=np.array([1.0, 6.0, 15.0, 20.0, 1.0, 2.0]),
         l=np.array([1.0, 20.0, 2.0]),
@@ -91,7 +92,7 @@ class Config:
     dt: float = 1e-3  # RK4 step [s]
     horizon: float = 50.0  # flight length [s]
     log_every: int = 10  # log one sample every this many steps
-    disc: Disc = "sat"  # discontinuity in the control law, DESIGN.md §5
+    disc: Disc = "sat"  # discontinuity in the control law, docs/values.md
     controller: str = "paper"  # "paper" or "baseline" (ref. [32], no prefilters H1, H5)
     wind: bool = True  # constant wind + gust profile (eq 12)
     dryden: bool = True  # Dryden turbulence (eqs 13–14)

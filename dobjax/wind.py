@@ -2,7 +2,7 @@
 
 The Dryden filters are driven by band-limited white noise generated on the fly: sample k of the
 noise is `normal(fold_in(key, k))`, held for `noise_every` RK4 steps, scaled so that the PSD is π
-and the filter output has standard deviation σ (DESIGN.md §4). Nothing is ever stored.
+and the filter output has standard deviation σ (docs/values.md). Nothing is ever stored.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ def ramp(t, t1, t2, v1, v2):
 
 
 def mean_wind(t, params: Params):
-    """Constant wind plus the two chained gusts of Tables 2–3 (DESIGN.md §3.5). (3,) [m/s]"""
+    """Constant wind plus the chained gusts of Tables 2–3 (docs/corrections.md §5). (3,) [m/s]"""
     t1, t2, t3, t4 = params.gust_t[0], params.gust_t[1], params.gust_t[2], params.gust_t[3]
     first = ramp(t, t1, t2, 0.0, params.gust1)
     second = ramp(t, t3, t4, 0.0, params.gust2 - params.gust1)
@@ -32,11 +32,12 @@ def mean_wind(t, params: Params):
 
 
 def intensities(z, params: Params):
-    """σ (3,) [m/s] and L (3,) [m] of eq (14); z in metres floored at 1 m (DESIGN.md §3.8)."""
+    """σ (3,) [m/s] and L (3,) [m] of eq (14); z in metres floored at 1 m
+    (docs/corrections.md §8)."""
     z = jnp.maximum(z, 1.0)  # low-altitude model undefined below ground: no gradient w.r.t. z there
     sigma_z = 0.1 * params.W6
     base = 0.177 + 0.000823 * z
-    sigma_xy = sigma_z / base**0.4  # σ_w = σ_z (DESIGN.md §3.8)
+    sigma_xy = sigma_z / base**0.4  # σ_w = σ_z (docs/corrections.md §8)
     L_xy = z / base**1.2
     return (jnp.stack([sigma_xy, sigma_xy, sigma_z]), jnp.stack([L_xy, L_xy, z]))
 

@@ -8,7 +8,6 @@ and timing a set of runs, the command line, the JSON report), in `metrics` and i
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -21,7 +20,7 @@ from tqdm import tqdm
 from dobjax import __version__, simulate
 from dobjax.params import validate
 from experiments import metrics, plotting
-from tuning.io import write_atomic
+from tuning.io import check_flags, prepare_folder, to_json, write_atomic
 
 LOG_EVERY = 1  # log every RK4 step: `sgn` chatters at the step rate, coarser logs alias it to DC
 
@@ -40,8 +39,8 @@ class Flight(NamedTuple):
     timings: dict  # wall_time_s (first call, JIT compile included), wall_time_cached_s
 
 
-def parser(description: str, out: str, seed: bool = True) -> argparse.ArgumentParser:
-    """The command line both scripts share."""
+def parse(description: str, out: str, argv=None, seed: bool = True) -> argparse.Namespace:
+    """The command line both scripts share, parsed and checked (one-line ValueError)."""
     ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--out", default=out, help=f"output folder (default {out})")
     ap.add_argument("--gains", default="paper",
@@ -49,7 +48,9 @@ def parser(description: str, out: str, seed: bool = True) -> argparse.ArgumentPa
     if seed:
         ap.add_argument("--seed", type=int, default=0, help="turbulence seed (default 0)")
     ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s] (default 50)")
-    return ap
+    args = ap.parse_args(argv)
+    check_flags(args, positive=("horizon",), non_negative=("seed",) if seed else ())
+    return args
 
 
 def overrides(horizon: float) -> dict:
@@ -78,10 +79,12 @@ def use_float64() -> None:
     jax.config.update("jax_enable_x64", True)
 
 
-def fly_all(runs: list[Run], seed: int, desc: str) -> dict[str, Flight]:
-    """Fly every run with a progress bar on stderr (all inputs validated before the first)."""
+def fly_all(runs: list[Run], seed: int, desc: str, out) -> dict[str, Flight]:
+    """Fly every run with a progress bar on stderr; every input, and that `out` can be written
+    into, checked before the first."""
     for run in runs:
         validate(run.cfg, run.params, run.gains)
+    prepare_folder(out)
     flights = {}
     with tqdm(runs, desc=desc, unit="flight", file=sys.stderr) as bar:
         for run in bar:
@@ -120,5 +123,5 @@ def stage(message: str) -> None:
 
 
 def write_json(path, doc: dict) -> None:
-    """Strict JSON (no NaN), atomically."""
-    write_atomic(path, json.dumps(doc, indent=2, allow_nan=False) + "\n")
+    """Strict JSON (a non-finite value → null, see `metrics.definitions`), atomically."""
+    write_atomic(path, to_json(doc))

@@ -46,7 +46,7 @@ from dobjax import scenarios
 from dobjax.params import validate
 from experiments import plotting
 from tuning import cost, optimize
-from tuning.io import cli_errors, write_atomic
+from tuning.io import check_flags, cli_errors, write_atomic
 
 BAD_LOSS = 1e6  # what CMA-ES is told for a non-finite loss (counted, never hidden)
 
@@ -420,15 +420,10 @@ def parse_args(argv=None) -> argparse.Namespace:
                     help="held-out checkpoint every this many flight-s (not charged)")
     ap.add_argument("--ratio-reps", type=int, default=3, help="timed reps for the cost ratio ρ")
     args = ap.parse_args(argv)
-    for name in ("seeds", "holdout", "repeats", "ratio_reps"):
-        if getattr(args, name) < 1:
-            raise ValueError(f"--{name.replace('_', '-')} must be at least 1")
-    for name in ("horizon", "budget", "sigma0", "clip", "eval_every"):
-        if not getattr(args, name) > 0:
-            raise ValueError(f"--{name.replace('_', '-')} must be positive")
-    for name in ("lr",):
-        if not all(v > 0 for v in getattr(args, name)):
-            raise ValueError(f"--{name.replace('_', '-')} must be positive")
+    check_flags(args, positive=("seeds", "holdout", "repeats", "ratio_reps", "horizon", "budget",
+                                "sigma0", "clip", "eval_every", "lr"), non_negative=("seed",))
+    if args.popsize != 0 and args.popsize < 2:
+        raise ValueError(f"--popsize must be 0 (pycma's default) or at least 2, got {args.popsize}")
     return args
 
 

@@ -36,8 +36,8 @@ def tracking_errors(X, x1d, x5d):
 def frozen_from(X) -> int:
     """Index of the first sample from which X stays constant (len(X) − 1 if it moves to the end).
 
-    `dobjax.sim` freezes a diverged flight at its last healthy state (DESIGN.md §6), so for a flight
-    flagged `diverged` this is where it diverged, to within one logging interval.
+    `dobjax.sim` freezes a diverged flight at its last healthy state (docs/architecture.md), so for
+    a flight flagged `diverged` this is where it diverged, to within one logging interval.
     """
     X = np.asarray(X)
     moving = np.flatnonzero(np.any(X[1:] != X[:-1], axis=1))

@@ -49,10 +49,10 @@ def runs(gains_spec: str, horizon: float) -> list[ex.Run]:
 
 
 def main(argv=None) -> int:
-    args = ex.parser(__doc__.splitlines()[0], "results/scenario1").parse_args(argv)
+    args = ex.parse(__doc__.splitlines()[0], "results/scenario1", argv)
     ex.use_float64()
     todo = runs(args.gains, args.horizon)
-    flights = ex.fly_all(todo, args.seed, "scenario 1")
+    flights = ex.fly_all(todo, args.seed, "scenario 1", args.out)
     ex.publish(args.out, "scenario1", FIGURES, todo, flights, pl.scenario1_events(todo[0].params),
                paper_figures="1-7", seed=args.seed, horizon_s=args.horizon, gains=args.gains)
     return 0

@@ -54,10 +54,10 @@ def runs(gains_spec: str, horizon: float) -> list[ex.Run]:
 
 
 def main(argv=None) -> int:
-    args = ex.parser(__doc__.splitlines()[0], "results/scenario2", seed=False).parse_args(argv)
+    args = ex.parse(__doc__.splitlines()[0], "results/scenario2", argv, seed=False)
     ex.use_float64()
     todo = runs(args.gains, args.horizon)
-    flights = ex.fly_all(todo, 0, "scenario 2")
+    flights = ex.fly_all(todo, 0, "scenario 2", args.out)
     t_max = min(ZOOM_S, args.horizon)
     ex.publish(args.out, "scenario2", figures(t_max, args.horizon), todo, flights, t_max=t_max,
                paper_figures="8-10", horizon_s=args.horizon, gains=args.gains)

@@ -1,4 +1,4 @@
-"""x64 for every test (references are float64) and loud shape bugs (DESIGN.md, STYLE.md §9)."""
+"""x64 for every test (references are float64) and loud shape bugs."""
 
 import jax
 

@@ -1,7 +1,7 @@
 """Plant (eqs 1–10) and the controller's model (eqs 24–26) against formulas typed in from the paper.
 
 Every reference here is written by hand in NumPy from the printed equations (with the corrections
-of DESIGN.md §3): none is a number printed by the code under test.
+of docs/corrections.md): none is a number printed by the code under test.
 """
 
 import jax
@@ -22,7 +22,7 @@ terms = jax.jit(model.terms)
 
 
 def rot_by_hand(phi, theta, psi):
-    """Eq (1) as printed, except R(3,1) = −sθ (DESIGN.md §3.4)."""
+    """Eq (1) as printed, except R(3,1) = −sθ (docs/corrections.md §4)."""
     sf, cf, st, ct, sp, cp = (np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta),
                               np.sin(psi), np.cos(psi))
     return np.array([
@@ -121,8 +121,8 @@ def test_hover_is_an_equilibrium_of_the_plant_and_of_the_model(psi):
     U = np.array([P.m * P.g, 0.0, 0.0, 0.0])
     Xdot = np.asarray(model.plant(jnp.asarray(X), jnp.asarray(U), jnp.zeros(3), P))
     np.testing.assert_allclose(Xdot, np.zeros(12), rtol=0, atol=1e-14)
-    # The controller's model must agree: g6(1,1) = cφcθ/m, not the printed cψcθ/m (DESIGN.md §3.1),
-    # which would leave a residual vertical acceleration g(cos ψ − 1) at ψ = 30°.
+    # The controller's model must agree: g6(1,1) = cφcθ/m, not the printed cψcθ/m (which would
+    # leave a residual vertical acceleration g(cos ψ − 1) at ψ = 30°; docs/corrections.md §1).
     fdot = np.asarray(model.f(jnp.asarray(X), jnp.asarray(U), P))
     np.testing.assert_allclose(fdot, np.zeros(12), rtol=0, atol=1e-14)
 

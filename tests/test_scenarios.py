@@ -1,5 +1,5 @@
-"""The paper's scenarios: their values (Tables 1–4, DESIGN.md §3–5), keyword overrides, and the
-claims of §4 checked end to end on whole 50 s flights.
+"""The paper's scenarios: their values (Tables 1–4, docs/corrections.md, docs/values.md), keyword
+overrides, and the claims of §4 checked end to end on whole 50 s flights.
 
 Each claim is asserted as the paper states it; numbers measured on this code are in comments.
 """
@@ -46,7 +46,7 @@ def test_scenario1_is_tables_1_to_4():
     np.testing.assert_allclose(g.l, [1, 20, 2])
     np.testing.assert_allclose(g.Ld, [4] * 6)
     np.testing.assert_allclose(g.a, [[1, 2], [25, 10], [64, 16], [400, 40], [1, 2], [25, 10]])
-    assert g.eps == 0.3  # DESIGN.md §4
+    assert g.eps == 0.3  # docs/values.md
 
 
 def test_scenario2_and_the_baseline():
@@ -55,7 +55,7 @@ def test_scenario2_and_the_baseline():
         False, False, False, True, "paper")
     np.testing.assert_allclose(p.x1d, [1.0, 1.0])
     np.testing.assert_allclose(p.x5d, [11.0, 30 * DEG])
-    assert p.lag_pole == 20.0  # DESIGN.md §3.6
+    assert p.lag_pole == 20.0  # docs/corrections.md §6
     np.testing.assert_allclose(g.Ld, [4] * 6)
     cfg_b, p_b, g_b = scenarios.scenario2("baseline")
     assert cfg_b.controller == "baseline"
@@ -199,5 +199,5 @@ def test_scenario2_baseline_with_Ld_4_diverges(scenario2_pair):
     low = flight("scenario2", controller="baseline", Ld=[4.0] * 6)
     final_err = np.abs(tracking_error(low, SET2)[-1, :3]).max()
     assert bool(low.diverged) or final_err > 0.5, final_err
-    assert np.all(np.isfinite(low.X))  # a diverged flight is frozen, never NaN (DESIGN.md §6)
+    assert np.all(np.isfinite(low.X))  # diverged: frozen, never NaN (docs/architecture.md)
     assert np.abs(tracking_error(paper, SET2)[-1]).max() < 1e-3

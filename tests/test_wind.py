@@ -1,4 +1,5 @@
-"""Wind: gust profile (eq 12 + DESIGN.md §3.5), Dryden intensities and filters (eqs 13–14), drag.
+"""Wind: gust profile (eq 12, docs/corrections.md §5), Dryden intensities and filters (eqs 13–14),
+drag.
 
 References are derived by hand from the equations; the Dryden output standard deviation is
 measured on a long standalone run driven by our own noise and compared with σ of eq 14.
@@ -18,7 +19,7 @@ P = Params()
 
 
 def sigma_L_by_hand(z):
-    """Eq 14 with z in metres floored at 1 m, σ_w = σ_z = 0.1 W6 (DESIGN.md §3.8)."""
+    """Eq 14 with z in metres floored at 1 m, σ_w = σ_z = 0.1 W6 (docs/corrections.md §8)."""
     z = max(z, 1.0)
     sz = 0.1 * 20.0
     base = 0.177 + 0.000823 * z
@@ -107,7 +108,7 @@ def test_dryden_step_response_matches_transfer_functions_eq13():
 
 
 def test_dryden_output_std_matches_sigma():
-    """Band-limited white noise of intensity π/Ts (DESIGN.md §4) makes std(output) = σ.
+    """Band-limited white noise of intensity π/Ts (docs/values.md) makes std(output) = σ.
 
     z = 1 m gives L_z = 1 m and L_xy ≈ 7.9 m; V = 1 m/s makes T_z = 1 s and V = L_xy makes
     T_xy = 1 s. 8 seeds × 1000 s each (8000 time constants): the sampling error of the std is ≈ 1 %.

@@ -1,4 +1,4 @@
-"""Gains YAML: `save_gains` / `load_gains`, validated field by field (DESIGN.md §7).
+"""Gains YAML: `save_gains` / `load_gains`, validated field by field (docs/architecture.md).
 
 File layout:
     k: [6 floats]      # backstepping gains k1..k6

@@ -60,6 +60,45 @@ def to_json(obj) -> str:
     return json.dumps(plain(obj), indent=2, allow_nan=False) + "\n"
 
 
+FLAG_RULES = {  # rule: (test on one finite value, what the message asks for)
+    "positive": (lambda v: v > 0, "a positive number"),
+    "non_negative": (lambda v: v >= 0, "a non-negative number"),
+    "finite": (lambda v: True, "a finite number"),
+    "fraction": (lambda v: 0 < v <= 1, "in (0, 1]"),
+}
+
+
+def check_flags(args, **rules) -> None:
+    """ValueError naming the first flag out of range: `check_flags(args, positive=("seeds",),
+    fraction=("alpha",))`. Every rule also asks for a finite value; a list (nargs) is checked
+    element-wise, and None (flag not given, no default) passes."""
+    for rule, names in rules.items():
+        ok, wanted = FLAG_RULES[rule]
+        for name in names:
+            value = getattr(args, name)
+            for v in value if isinstance(value, list) else [value]:
+                if v is not None and not (math.isfinite(v) and ok(v)):
+                    flag = "--" + name.replace("_", "-")
+                    raise ValueError(f"{flag} must be {wanted}, got {value}")
+
+
+def prepare_folder(path, flag: str = "--out") -> Path:
+    """`path` as a folder this process can write into, created if missing; a file, or a folder
+    that cannot be created or written → one-line ValueError naming `flag`. Call it once every
+    other flag is checked (it creates the folder) and before the first flight."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise ValueError(f"{flag} {path} is a file, not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=path, prefix=".probe.")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise ValueError(f"{flag} {path} is not writable ({exc.strerror})") from None
+    return path
+
+
 def read_yaml(path, error: type[ValueError]):
     """Parse a YAML file; unreadable or malformed → `error` with one line naming the file."""
     import yaml

@@ -1,4 +1,4 @@
-"""Monte-Carlo robustness sweeps over turbulence seeds and model uncertainty (DESIGN.md §8).
+"""Monte-Carlo robustness sweeps over turbulence seeds and model uncertainty (docs/architecture.md).
 
     python -m tuning.sweep --gains paper --scenario scenario1 --seeds 4096 --horizon 50 --out DIR
         [--compare FILE] [--spec FILE] [--vary m=normal:5%] [--chunk 256] [--devices N]
@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import math
 import time
 from pathlib import Path
 
@@ -42,7 +41,7 @@ import jax.numpy as jnp
 from dobjax.metrics import T_SKIP
 from dobjax.params import validate
 from tuning import sweep_io, uncertainty
-from tuning.io import to_json, write_atomic
+from tuning.io import check_flags, prepare_folder, to_json, write_atomic
 from tuning.montecarlo import chunk_size, make_mesh, run
 from tuning.stats import summarize
 from tuning.sweep_figures import figures
@@ -98,16 +97,8 @@ def _check_args(args) -> None:
     """Every flag that needs no JAX: one-line ValueError naming the flag."""
     if args.out is None:
         raise ValueError("--out is required")
-    for name in ("seeds", "chunk", "batch", "devices", "num_processes"):
-        v = getattr(args, name)
-        if v is not None and v < 1:
-            raise ValueError(f"--{name.replace('_', '-')} must be a positive integer, got {v}")
-    if args.seed < 0:
-        raise ValueError(f"--seed must be non-negative, got {args.seed}")
-    if args.horizon is not None and not (math.isfinite(args.horizon) and args.horizon > 0):
-        raise ValueError(f"--horizon must be a positive number of seconds, got {args.horizon:g}")
-    if args.settle is not None and not math.isfinite(args.settle):
-        raise ValueError(f"--settle must be a finite number of seconds, got {args.settle:g}")
+    check_flags(args, positive=("seeds", "chunk", "batch", "devices", "num_processes", "horizon"),
+                non_negative=("seed",), finite=("settle",))
     if args.process_id is not None:
         if not args.distributed:
             raise ValueError("--process-id needs --distributed")
@@ -161,7 +152,7 @@ def main(argv=None) -> int:
                     chunk=chunk, devices=devices)
     out, writer = Path(args.out), jax.process_index() == 0
     if writer:
-        sweep_io.prepare_out(out)
+        prepare_folder(out)
         sweep_io.start(out, identity, args.resume)
     store = sweep_io.ChunkStore(out, reuse=args.resume, write=writer)
 

@@ -18,8 +18,6 @@ from __future__ import annotations
 import contextlib
 import io
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -79,19 +77,6 @@ def read_flights(path) -> Result:
 
 
 # ---------------------------------------------------------------- output folder and resume
-
-def prepare_out(out: Path) -> None:
-    """Make sure `out` is a folder this process can write into (created if missing)."""
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out {out} is a file, not a folder")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(dir=out, prefix=".probe.")
-        os.close(fd)
-        os.unlink(probe)
-    except OSError as exc:
-        raise ValueError(f"--out {out} is not writable ({exc.strerror})") from None
-
 
 def start(out: Path, identity: dict, resume: bool) -> None:
     """Open `out` for the sweep `identity`: with `resume` and a record of the same sweep, keep its
