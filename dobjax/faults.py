@@ -1,8 +1,10 @@
 """Actuators: partial front-rotor failure (eqs 17–20), rotor lag (scenario 2), motor saturation.
 
-With `Config.actuator_limits` the commanded wrench U is split into the four rotor thrusts by the
-inverse mixer, each thrust is limited to [0, thrust_max], the front rotor's is scaled by λ after
-the failure (eq 17 applied per rotor), and the thrusts are mixed back (`actuate`).
+Per rotor, in order (`dobjax.sim.plant_rates`): the commanded wrench U is split into the four
+rotor thrusts by the inverse mixer and, with `Config.actuator_limits`, each is limited to
+[0, thrust_max] (`saturate`); the rotor lag acts on the motors' thrusts; the failure then scales
+the front rotor's thrust by λ (eq 17: a damaged rotor loses effectiveness at once, so after
+t_fail it gives at most λ·thrust_max). Mixing is linear, so all of it can be written on wrenches.
 """
 
 from __future__ import annotations
@@ -51,16 +53,9 @@ def limit_thrust(T, params: Params, smooth: bool):
     return w * (jax.nn.softplus(T / w) - jax.nn.softplus((T - params.thrust_max) / w))
 
 
-def actuate(U, t, params: Params, failure: bool, smooth: bool):
-    """Wrench on the body from the commanded U: Mix · diag(λ(t), 1, 1, 1) · limit(Mix⁻¹ U).
-
-    λ(t) = λ from t_fail (eq 17) when `failure`, else 1; the front rotor then gives at most
-    λ·thrust_max. (4,)
-    """
-    T = limit_thrust(unmix(U, params), params, smooth)
-    if failure:
-        T = T.at[0].multiply(jnp.where(t >= params.t_fail, params.lam, 1.0))
-    return mixer(params) @ T
+def saturate(U, params: Params, smooth: bool):
+    """The wrench of the limited rotor thrusts: Mix · limit(Mix⁻¹ U). (4,)"""
+    return mixer(params) @ limit_thrust(unmix(U, params), params, smooth)
 
 
 def failure_matrix(lam, params: Params):

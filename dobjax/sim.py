@@ -72,15 +72,15 @@ def initial_state(cfg: Config, params: Params, gains: Gains, model: Params) -> S
     X0 = jnp.zeros(12).at[8].set(params.z0)
     ctrl = controller.initial_state(X0, gains, model)
     U0, _, _ = controller.control(X0, ctrl, gains, model, cfg)
-    return State(X0, ctrl, actuators(U0, 0.0, cfg, params), jnp.zeros(wind.N_DRYDEN))
+    return State(X0, ctrl, motors(U0, cfg, params), jnp.zeros(wind.N_DRYDEN))
 
 
-def actuators(U, t_step, cfg: Config, params: Params):
-    """The wrench the rotors produce for the command U before their lag: the failure (eq 17)
-    and, with `cfg.actuator_limits`, each rotor limited to [0, thrust_max] (smooth with tanh)."""
+def motors(U, cfg: Config, params: Params):
+    """The wrench the motors are driven to for the command U: U itself, or with
+    `cfg.actuator_limits` each rotor limited to [0, thrust_max] (smoothly with tanh)."""
     if cfg.actuator_limits:
-        return faults.actuate(U, t_step, params, cfg.failure, smooth=cfg.disc == "tanh")
-    return faults.apply_failure(U, t_step, params) if cfg.failure else U
+        return faults.saturate(U, params, smooth=cfg.disc == "tanh")
+    return U
 
 
 def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gains,
@@ -107,11 +107,12 @@ def held_field(t, s: State, hold: Hold, n, t_step, cfg: Config, params: Params, 
 def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: Params):
     """Rates of the plant, rotor-lag and Dryden states under the command U, and the outputs
     U, U_applied, d (eq 23), wind and rotor_cmd. Returns (Ẋ, lag rate, Dryden rate, outputs)."""
-    U_body = actuators(U, t_step, cfg, params)
+    U_body = motors(U, cfg, params)
     if cfg.rotor_lag:
         dlag, U_body = faults.lag_rate(s.lag, U_body, params), s.lag
     else:
         dlag = jnp.zeros_like(s.lag)
+    U_body = faults.apply_failure(U_body, t_step, params) if cfg.failure else U_body
     v = s.X[dynamics.VEL]
     v_wind = wind.mean_wind(t, params) if cfg.wind else jnp.zeros(3, dtype=v.dtype)
     if cfg.dryden:
@@ -162,7 +163,7 @@ def initial_hold(s0: State, key, cfg: Config, params: Params, gains: Gains, mode
     empty = Hold(jnp.zeros((cfg.control_delay + 1, 4), s0.X.dtype), s0.X, jnp.zeros(6, s0.X.dtype))
     s, hold = control_sample(s0, empty, 0, key, cfg, params, gains, model)
     queue = jnp.broadcast_to(hold.queue[-1], hold.queue.shape)
-    return s._replace(lag=actuators(queue[0], 0.0, cfg, params)), hold._replace(queue=queue)
+    return s._replace(lag=motors(queue[0], cfg, params)), hold._replace(queue=queue)
 
 
 def _axpy(a, x, y):
