@@ -212,10 +212,16 @@ def smooth_tilt(stats: FlightStats, sm: Smoothing):
     return lse_value(stats.tilt_lse, sm.tilt_tau)
 
 
-def smooth_bounds(stats: FlightStats, gains: Gains, sm: Smoothing):
-    """Smooth max over flights (leading axis) and time of ‖h_j e_j‖ (3,), conditions 49/65/80."""
+def smooth_bounds(stats: FlightStats, gains: Gains, sm: Smoothing, keep=None):
+    """Smooth max over flights (leading axis; those with `keep`, default all) and time of
+    ‖h_j e_j‖ (3,), conditions 49/65/80."""
     tau = bound_temperature(gains, sm)
-    return lse_value(lse_merge(stats.bound_lse, tau), tau)
+    acc = stats.bound_lse
+    if keep is not None:  # a left-out flight: pivot at the lowest one, nothing summed
+        low = jax.lax.stop_gradient(acc.top.min(axis=0))
+        acc = Lse(jnp.where(keep[:, None], acc.top, low[None]),
+                  jnp.where(keep[:, None], acc.sum, 0.0))
+    return lse_value(lse_merge(acc, tau), tau)
 
 
 def smooth_saturation(stats: FlightStats):

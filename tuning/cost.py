@@ -13,7 +13,8 @@ divided by the paper gains' mean J on the same flights (so the paper scores ≈ 
 weights mean the same in every scenario), capped smoothly at `cap`; a diverged flight costs `cap`.
 Over flights: the mean, the CVaR (mean of the worst α), or their average (default `mean+cvar`).
 
-Penalties (squared hinges, each on a smooth figure whose exact counterpart the reports print):
+Penalties (squared hinges, each on a smooth figure whose exact counterpart the reports print;
+over the flights that did not diverge — a diverged flight is priced by the cap — as in the gate):
 - bound conditions (49, 65, 80): relative margin 1 − smoothmax‖h_j e_j‖ / l_j ≥ δ, the max over
   every training flight of the problem;
 - max tilt ≤ max_tilt on every flight (log-sum-exp over time);
@@ -132,16 +133,22 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
     J = jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(J / cc.cap))
     obj = aggregate(cc, J)
     sm = cc.smoothing
-    r = 1.0 - metrics.smooth_bounds(stats, gains, sm) / jnp.maximum(gains.l, 1e-6)
+    ok = ~diverged  # a diverged flight is priced by the cap; its last moments would swamp these
+    n_ok = jnp.maximum(jnp.sum(ok), 1)
+    r = 1.0 - metrics.smooth_bounds(stats, gains, sm, ok) / jnp.maximum(gains.l, 1e-6)
+
+    def healthy_mean(x):
+        return jnp.sum(jnp.where(ok, x, 0.0)) / n_ok
+
+    mean_chatter = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / n_ok
     pen = dict(
         # ref. [32] has no discontinuous terms: no (49, 65, 80)
         bound=(0.0 if cfg.controller == "baseline"
                else cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2)),
-        tilt=cc.w_tilt * jnp.mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
-        chatter=cc.w_chatter * jnp.sum(hinge(jnp.mean(chatter(cfg, stats), axis=0),
-                                             cc.max_chatter * prob.ref.chatter)),
-        saturation=(cc.w_saturation * jnp.mean(hinge(metrics.smooth_saturation(stats),
-                                                     cc.max_saturation))
+        tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
+        chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.max_chatter * prob.ref.chatter)),
+        saturation=(cc.w_saturation * healthy_mean(hinge(metrics.smooth_saturation(stats),
+                                                         cc.max_saturation))
                     if getattr(cfg, "actuator_limits", False) else 0.0),
     )
     penalty = sum(pen.values())
