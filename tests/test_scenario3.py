@@ -1,0 +1,89 @@
+"""Scenario 3 (field conditions): its definition, a 40 s flight of the paper's gains, and
+derivatives through the smooth thrust limit, the zero-order hold and the sensor noise against
+central finite differences (x64, short flight)."""
+
+import dataclasses
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from dobjax import fold, scenarios, simulate
+from dobjax.params import Params, paper_gains
+
+
+def test_scenario3_is_scenario1_in_field_conditions():
+    cfg, params, gains = scenarios.scenario3()
+    s1 = scenarios.scenario1()[0]
+    assert dataclasses.replace(cfg, rotor_lag=False, actuator_limits=False, sensor_noise=False,
+                               control_rate=0.0, control_delay=0) == s1
+    assert (cfg.rotor_lag, cfg.actuator_limits, cfg.sensor_noise) == (True, True, True)
+    assert (cfg.control_rate, cfg.control_delay, cfg.control_every) == (250.0, 1, 4)
+    assert params.lag_pole == 20.0 and 4 * params.thrust_max == pytest.approx(2 * 2.25 * 9.81)
+    for a, b in zip(params, Params(), strict=True):
+        np.testing.assert_array_equal(a, b)
+    for a, b in zip(gains, paper_gains(), strict=True):
+        np.testing.assert_array_equal(a, b)
+    c, p, _ = scenarios.get("scenario3", disc="tanh", thrust_max=8.0)
+    assert c.disc == "tanh" and p.thrust_max == 8.0 and c.control_rate == 250.0
+
+
+def test_paper_gains_fly_scenario3_through_the_failure():
+    """40 s: past the gusts (10–25 s) and the failure (30 s); the front rotor is then commanded
+    beyond its limit, which it cannot give."""
+    cfg, params, gains = scenarios.scenario3(horizon=40.0)
+    traj = jax.tree.map(np.asarray, simulate(cfg, params, gains, jax.random.PRNGKey(0)))
+    assert not traj.diverged
+    late = traj.t >= 35.0
+    e = traj.X[late][:, [0, 1, 8]] - np.r_[params.x1d, params.x5d[0]]
+    assert np.sqrt(np.mean(np.sum(e**2, axis=1))) < 0.1  # [m]
+    assert np.any(traj.rotor_cmd[traj.t >= 30.0, 0] > params.thrust_max)
+    assert np.abs(traj.X_measured - traj.X).max() > 0
+
+
+@pytest.mark.slow
+def test_derivatives_through_limit_hold_and_noise_match_central_differences():
+    """A 0.3 s scenario-3 flight with the smooth law (tanh) and thrust_max just above hover, so
+    the smooth limit is active at most samples; forward-mode derivatives (jvp) of a tracking
+    loss along three directions — the gains, thrust_max, noise_std — against central
+    differences. Each direction is checked on its own: each path must carry a derivative."""
+    cfg, params, gains = scenarios.scenario3(disc="tanh", horizon=0.3, log_every=4,
+                                             thrust_max=5.8)
+    key = jax.random.PRNGKey(3)
+    names = ("k", "l", "Ld", "eps")
+
+    def loss(theta):
+        p = params._replace(thrust_max=theta["thrust_max"], noise_std=theta["noise_std"])
+
+        def update(acc, smp):
+            e = smp["X"][jnp.array([0, 1, 8])] - jnp.concatenate([p.x1d, p.x5d[:1]])
+            cost = e @ e + smp["X"][4:6] @ smp["X"][4:6] + 1e-3 * smp["U"] @ smp["U"]
+            saturated = jnp.any(smp["rotor_cmd"] > p.thrust_max)
+            return (acc[0] + cost, acc[1] + saturated), ()
+
+        (value, n_sat), _, _ = fold(cfg, p, gains._replace(**{n: theta[n] for n in names}), key,
+                                    update, (jnp.zeros(()), jnp.zeros(())))
+        return value, n_sat / cfg.n_log
+
+    theta = {n: jnp.asarray(getattr(gains, n), dtype=float) for n in names}
+    theta |= {"thrust_max": jnp.asarray(params.thrust_max), "noise_std": params.noise_std}
+    rng = np.random.default_rng(0)
+    zero = jax.tree.map(jnp.zeros_like, theta)
+    directions = {
+        "gains": zero | {n: jnp.asarray(rng.normal(size=np.shape(theta[n]))) for n in names},
+        "thrust_max": zero | {"thrust_max": jnp.asarray(1.0)},
+        "noise_std": zero | {"noise_std": jnp.asarray(rng.normal(size=4) * 0.01)},
+    }
+    # one compiled function: the jvp also returns the loss, for the differences
+    jvp = jax.jit(lambda th, v: jax.jvp(loss, (th,), (v,)))
+    (value, saturated), _ = jvp(theta, zero)
+    assert float(saturated) > 0.5  # the smooth limit is where the flight lives
+    h = 1e-5
+    for name, v in directions.items():
+        exact = float(jvp(theta, v)[1][0])
+        up, down = (float(jvp(jax.tree.map(lambda a, b, s=s: a + s * h * b, theta, v),
+                              zero)[0][0]) for s in (1, -1))
+        fd = (up - down) / (2 * h)
+        assert abs(exact) > 1e-4 * float(value), (name, exact)  # this path carries a derivative
+        assert exact == pytest.approx(fd, rel=1e-6), (name, exact, fd)
