@@ -1,0 +1,174 @@
+"""tuning.curvature: L-BFGS (zoom line search) and Levenberg–Marquardt inside the tuner's safeguard.
+
+Convex and Rosenbrock least squares with known minimisers check that each method converges to the
+minimum through `optimize.descent_step`; a short flight checks the residual form against
+`cost.loss` (‖r‖² = the loss, J against central differences) and that each method lowers the
+tuning loss; a resume from a checkpoint continues bit for bit.
+"""
+
+import dataclasses
+import types
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from tuning import cost, curvature, optimize
+
+# ----------------------------------------------------------------------------- test objectives
+A = np.array([[3.0, 1.0, 0.0], [1.0, 2.0, 0.5], [0.0, 0.5, 1.0], [1.0, 0.0, 1.0]])
+B = np.array([1.0, -2.0, 0.5, 3.0])
+X_LSQ = np.linalg.lstsq(A, B, rcond=None)[0]  # minimiser of ‖A x − b‖²
+
+
+@dataclasses.dataclass(frozen=True)
+class Quadratic:
+    """‖A x − b‖² over θ = {"x": (3,)}: convex, minimiser from the normal equations."""
+
+    def residuals(self, theta, problems, base):
+        return jnp.asarray(A) @ theta["x"] - jnp.asarray(B), jnp.zeros((), jnp.int32)
+
+    def loss(self, theta, problems, base):
+        r, n = self.residuals(theta, problems, base)
+        return r @ r, dict(n_diverged=n, rel_margin=jnp.zeros(3))
+
+
+@dataclasses.dataclass(frozen=True)
+class Rosenbrock:
+    """(10 (y − x²))² + (1 − x)²: minimum 0 at (1, 1), a curved, badly scaled valley."""
+
+    def residuals(self, theta, problems, base):
+        x, y = theta["x"][0], theta["x"][1]
+        return jnp.stack([10.0 * (y - x**2), 1.0 - x]), jnp.zeros((), jnp.int32)
+
+    loss = Quadratic.loss
+
+
+def _run(method, theta, steps):
+    tree = (theta, method.init(theta), theta)
+    meta = dict(step=0, history=[], best=None, scale=1.0)
+    for _ in range(steps):
+        tree, meta = optimize.descent_step(tree, meta, method.vg, method.update, None)
+        meta["step"] += 1
+    return tree, meta
+
+
+@pytest.mark.parametrize("name", curvature.METHODS)
+def test_quadratic_converges_to_the_normal_equations(name):
+    obj = Quadratic()
+    method = {"lbfgs": curvature.lbfgs, "lm": curvature.lm}[name](obj, None, None)
+    tree, meta = _run(method, {"x": jnp.zeros(3)}, 12)
+    np.testing.assert_allclose(tree[2]["x"], X_LSQ, atol=1e-6)
+    f_min = float(np.sum((A @ X_LSQ - B) ** 2))
+    assert meta["best"]["loss"] == pytest.approx(f_min, abs=1e-9)
+    losses = [h["loss"] for h in meta["history"]]
+    assert all(b <= a + 1e-12 for a, b in zip(losses, losses[1:]))  # monotone: no step refused
+    assert all(h["accepted"] for h in meta["history"])
+
+
+@pytest.mark.parametrize("name,steps", [("lbfgs", 45), ("lm", 45)])
+def test_rosenbrock_reaches_its_minimum(name, steps):
+    obj = Rosenbrock()
+    method = {"lbfgs": curvature.lbfgs, "lm": curvature.lm}[name](obj, None, None)
+    tree, meta = _run(method, {"x": jnp.array([-1.2, 1.0])}, steps)
+    np.testing.assert_allclose(tree[2]["x"], [1.0, 1.0], atol=1e-4)
+    assert meta["best"]["loss"] < 1e-8
+
+
+def test_lm_on_linear_residuals_is_one_gauss_newton_step():
+    """With μ → 0 and linear r, one step lands on the minimiser: (AᵀA) δ = −Aᵀ r."""
+    method = curvature.lm(Quadratic(), None, None, mu0=1e-12)
+    theta = {"x": jnp.array([0.3, -0.2, 0.1])}
+    state = method.init(theta)
+    d, state = method.update({}, state, theta)
+    np.testing.assert_allclose(theta["x"] + d["x"], X_LSQ, atol=1e-8)
+    assert int(state.n_jac) == 1 and int(state.n_fwd) == 1
+    np.testing.assert_allclose(state.J, A)  # the Jacobian of linear residuals is A
+
+
+def test_lbfgs_reuses_the_line_search_gradient():
+    """After the first step, each step's gradient comes from the line search: the count of
+    value_and_grads is the line-search count plus one (the very first point)."""
+    method = curvature.lbfgs(Quadratic(), None, None)
+    theta = {"x": jnp.zeros(3)}
+    state = method.init(theta)
+    total_ls = 0
+    for _ in range(4):
+        d, state = method.update({}, state, theta)
+        total_ls += int(state.inner[-1].info.num_linesearch_steps)
+        theta = jax.tree.map(lambda a, b: a + b, theta, d)
+    assert int(state.n_vg) == total_ls + 1
+    # a point the safeguard moved (here: back to the start) is never given the stored gradient
+    _, moved = method.update({}, state, {"x": jnp.zeros(3)})
+    n_ls = int(moved.inner[-1].info.num_linesearch_steps)
+    assert int(moved.n_vg) == int(state.n_vg) + 1 + n_ls
+
+
+def test_lm_refused_step_raises_the_damping_and_reuses_the_jacobian():
+    method = curvature.lm(Rosenbrock(), None, None, mu0=1e-3)
+    theta = {"x": jnp.array([-1.2, 1.0])}
+    s1 = method.init(theta)
+    d1, s1 = method.update({}, s1, theta)
+    d2, s2 = method.update({}, s1, theta)  # the safeguard sent θ back: same point again
+    assert int(s2.n_jac) == int(s1.n_jac) == 1  # no new Jacobian
+    assert float(jnp.linalg.norm(d2["x"])) < float(jnp.linalg.norm(d1["x"]))
+
+
+# ----------------------------------------------------------------------------- a short flight
+@pytest.fixture(scope="module")
+def flight():
+    args = optimize.parse_args(["--horizon", "1.5", "--settle", "0.5", "--seeds", "2",
+                                "--no-progress", "--w-tilt", "10", "--max-tilt", "0.5"])
+    scen, cc, cfgs, problems, paper, base = optimize.setup(args)
+    return args, cc, cfgs, problems, base
+
+
+def test_residuals_square_to_the_tuning_loss(flight):
+    """‖r‖² = cost.loss with the tilt penalty active (limit 0.5°: every flight exceeds it), and
+    the Jacobian of r matches central differences."""
+    args, cc, cfgs, problems, base = flight
+    obj = curvature.Objective(cfgs, cc, optimize.to_gains)
+    theta = optimize.to_theta(base, False)
+    theta = dict(theta, k=theta["k"] + 0.1 * jnp.arange(6.0))  # off the paper's point
+    r, _ = jax.jit(obj.residuals)(theta, problems, base)
+    val, aux = jax.jit(obj.loss)(theta, problems, base)
+    assert float(aux["pen_tilt"]) > 0
+    assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
+    r, J, _ = jax.jit(curvature.jacobian, static_argnums=0)(obj, theta, problems, base)
+    x, unravel = jax.flatten_util.ravel_pytree(theta)
+    h = 1e-5
+    for i in (0, 3, 7, 15):  # k1, k4, l2 (log), ε
+        e = jnp.zeros_like(x).at[i].set(h)
+        fd = (obj.residuals(unravel(x + e), problems, base)[0]
+              - obj.residuals(unravel(x - e), problems, base)[0]) / (2 * h)
+        np.testing.assert_allclose(J[:, i], fd, rtol=1e-5, atol=1e-7 * float(jnp.abs(J).max()))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", curvature.METHODS)
+def test_each_method_lowers_the_tuning_loss_and_resumes_bit_for_bit(flight, name, tmp_path):
+    args, cc, cfgs, problems, base = flight
+    run = types.SimpleNamespace(**dict(vars(args), optimizer=name, steps=3,
+                                       out=str(tmp_path / "g.yaml"), checkpoint_every=1,
+                                       resume=False))
+    theta, meta, _ = optimize.tune(run, cfgs, cc, problems, base)
+    losses = [h["loss"] for h in meta["history"]]
+    assert meta["best"]["loss"] < losses[0]
+    resumed = types.SimpleNamespace(**dict(vars(run), steps=4, resume=True))
+    full = types.SimpleNamespace(**dict(vars(run), steps=4, out=str(tmp_path / "f.yaml")))
+    a, _, _ = optimize.tune(resumed, cfgs, cc, problems, base)
+    b, _, _ = optimize.tune(full, cfgs, cc, problems, base)
+    for k in a:
+        np.testing.assert_array_equal(np.asarray(a[k]), np.asarray(b[k]))
+
+
+def test_flight_weights_reproduce_the_aggregate():
+    J = jnp.array([0.5, 2.0, 1.0, 4.0, 0.1, 3.0, 0.2, 0.7])
+    for objective in cost.OBJECTIVES:
+        cc = cost.CostConfig(objective=objective, alpha=0.25)
+        w = curvature.flight_weights(cc, J)
+        # by hand: mean 1.5625, CVaR of the 2 worst (4, 3) = 3.5
+        want = {"mean": 1.5625, "cvar": 3.5, "mean+cvar": 0.5 * (1.5625 + 3.5)}[objective]
+        assert float(w @ J) == pytest.approx(want)
+        assert float(cost.aggregate(cc, J)) == pytest.approx(want)

@@ -1,0 +1,274 @@
+"""Curvature-aware steps of the tuner: L-BFGS with a zoom line search, and Levenberg–Marquardt.
+
+Both are `Method`s of `tuning.optimize.descent_step`, the safeguard every optimizer runs inside
+(a point worse than the best seen is refused, θ goes back and the step is halved). Each does its
+own globalisation inside `update`, so a step it returns has already been seen to descend and the
+safeguard is the backstop, not the step-size control:
+
+- **L-BFGS** (`optax.lbfgs`, two-loop recursion over the last `memory` pairs, Nocedal & Wright
+  alg. 7.4) with optax's zoom line search (strong Wolfe conditions, N&W alg. 3.5/3.6). The value
+  and gradient the line search computed at the accepted point are kept in the optimizer state
+  and reused at the next step (`optax.value_and_grad_from_state`'s idea, with the point stored
+  beside them so that a point the safeguard moved is never given a stale gradient).
+- **Levenberg–Marquardt** on the cost's least-squares structure: the loss of `tuning.cost.loss`
+  is exactly L(θ) = ‖r(θ)‖² with one residual per training flight,
+  r_i = √(w_i J_i), J_i the capped relative flight cost and w_i its weight in the mean/CVaR
+  aggregate (constant between changes of the worst-α set), and one per penalty term,
+  √w·(x/limit − 1)₊ (each squared hinge of `cost.problem_loss` is the square of such a term).
+  Step (JᵀJ + μ D) δ = −Jᵀr with D = diag(JᵀJ) (Marquardt's scaling: invariant to the units of
+  each log-gain), μ adapted by the gain ratio ϱ = (L − L(θ+δ)) / (L − ‖r + Jδ‖²) (Nielsen 1999:
+  μ ← μ·max(1/3, 1 − (2ϱ − 1)³) on success, μ ← μ·ν, ν ← 2ν on failure). Trial points cost one
+  forward pass each; the Jacobian is computed only at accepted points.
+
+  *Why `jax.jacfwd`*: there are m ≈ B·(2 + constraints) residuals per scenario (≥ 20) and
+  n = 16 or 28 decision variables, m ≥ n; forward mode gives all of J in one vectorised pass of
+  n tangents with memory independent of the horizon (no checkpointed reverse scan), i.e. J costs
+  what the forward-mode *gradient* (`optimize --mode forward`) costs, while reverse mode would need
+  m cotangent sweeps, or one per Gauss–Newton CG iteration through `jvp`/`vjp`. With J in hand
+  JᵀJ (n × n) is exact and the linear solve is free.
+
+The safeguard's value at θ comes from a forward pass (`vg` returns no gradient): derivatives are
+computed in `update`, only for points the safeguard accepted. Every state counts its evaluations
+(`n_vg` value_and_grads, `n_jac` Jacobians, `n_fwd` forward passes beyond the safeguard's one per
+step), so a caller can charge them (`experiments.study.budget`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from collections.abc import Callable
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import optax
+from jax.flatten_util import ravel_pytree
+
+from dobjax import metrics
+from tuning import cost
+
+METHODS = ("lbfgs", "lm")
+
+
+@dataclasses.dataclass(frozen=True)
+class Objective:
+    """The training loss as a function of the decision variables (static, hashable: a jit key)."""
+
+    cfgs: tuple  # one Config per problem
+    cc: cost.CostConfig
+    to_gains: Callable  # θ, base → Gains (`optimize.to_gains`)
+
+    def loss(self, theta, problems, base):
+        """(loss, diagnostics) of `cost.loss`."""
+        return cost.loss(self.cfgs, self.cc, problems, self.to_gains(theta, base))
+
+    def residuals(self, theta, problems, base):
+        """(r, n_diverged) with ‖r‖² = the loss (`residuals`)."""
+        return residuals(self, theta, problems, base)
+
+
+class Method(NamedTuple):
+    """What `optimize.descent_step` runs: init(θ) → state; vg(θ, problems) → ((loss, aux), {});
+    update(_, state, θ) → (updates, state)."""
+
+    init: Callable
+    vg: Callable
+    update: Callable
+
+
+def _same(a, b):
+    return jnp.all(jnp.stack([jnp.all(x == y) for x, y in zip(jax.tree.leaves(a),
+                                                              jax.tree.leaves(b))]))
+
+
+def _finite(tree):
+    return jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves(tree)]))
+
+
+@functools.partial(jax.jit, static_argnums=(2,))
+def value(theta, problems, obj: Objective, base):
+    """((loss, diagnostics), {}): the safeguard's forward pass (no gradient)."""
+    return obj.loss(theta, problems, base), {}
+
+
+# ----------------------------------------------------------------------------- L-BFGS
+class LbfgsState(NamedTuple):
+    inner: optax.OptState  # optax.lbfgs state; its zoom line search holds value and grad …
+    point: dict  # … at this θ
+    n_vg: jnp.ndarray  # () value_and_grad evaluations so far (line search included)
+
+
+@functools.cache
+def _lbfgs(memory: int, max_ls: int):
+    return optax.lbfgs(memory_size=memory,
+                       linesearch=optax.scale_by_zoom_linesearch(
+                           max_ls, initial_guess_strategy="one"))  # try the full step first
+
+
+@functools.partial(jax.jit, static_argnums=(3, 4, 5))
+def _lbfgs_update(state: LbfgsState, theta, problems, obj: Objective, memory: int, max_ls: int,
+                  base):
+    opt = _lbfgs(memory, max_ls)
+
+    def value_fn(th):
+        return obj.loss(th, problems, base)[0]
+
+    value, grad = optax.tree.get(state.inner, "value"), optax.tree.get(state.inner, "grad")
+    stored = _same(theta, state.point) & jnp.isfinite(value)
+    value, grad = jax.lax.cond(stored, lambda: (value, grad),
+                               lambda: jax.value_and_grad(value_fn)(theta))
+    updates, inner = opt.update(grad, state.inner, theta, value=value, grad=grad,
+                                value_fn=value_fn)
+    ok = _finite(updates)  # never step on a NaN: stay, the safeguard sees the same point
+    updates = jax.tree.map(lambda u: jnp.where(ok, u, 0.0), updates)
+    n_ls = optax.tree.get(inner, "num_linesearch_steps")
+    return updates, LbfgsState(inner, optax.apply_updates(theta, updates),
+                               state.n_vg + (~stored).astype(state.n_vg.dtype) + n_ls)
+
+
+def lbfgs(obj: Objective, base, problems, memory: int = 10, max_ls: int = 16) -> Method:
+    """L-BFGS with the zoom line search (at most `max_ls` value_and_grads per step)."""
+    def init(theta):
+        return LbfgsState(_lbfgs(memory, max_ls).init(theta), theta, jnp.zeros((), jnp.int32))
+
+    def update(_, state, theta):
+        return _lbfgs_update(state, theta, problems, obj, memory, max_ls, base)
+
+    return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
+
+
+# ----------------------------------------------------------------------------- Levenberg–Marquardt
+def _safe_sqrt(x):
+    """√x with a zero (not NaN) derivative where x = 0 (flights outside the CVaR tail)."""
+    pos = x > 0
+    return jnp.where(pos, jnp.sqrt(jnp.where(pos, x, 1.0)), 0.0)
+
+
+def flight_weights(cc: cost.CostConfig, J):
+    """w (B,) with Σ w_i J_i = `cost.aggregate(cc, J)`: the mean, the CVaR of the worst α
+    (weight 1/k on the k worst flights), or their average. Constant between changes of the
+    worst-k set, so it carries no gradient (as `lax.top_k`'s selection)."""
+    B = J.shape[0]
+    k = max(1, int(round(cc.alpha * B)))
+    tail = jnp.zeros(B, J.dtype).at[jax.lax.top_k(jax.lax.stop_gradient(J), k)[1]].set(1.0 / k)
+    mean = jnp.full(B, 1.0 / B, J.dtype)
+    return {"mean": mean, "cvar": tail, "mean+cvar": 0.5 * (mean + tail)}[cc.objective]
+
+
+def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
+    """(r, n_diverged) of one problem with ‖r‖² = `cost.problem_loss`'s value: the flight costs
+    √(w_i J_i), then one residual per penalty term (bounds 49/65/80, tilt per flight, chattering
+    per channel, saturation per flight with motor limits)."""
+    stats, diverged = cost.batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
+                                       prob.settle)
+    J = cost.raw_cost(cc, stats) / prob.ref.J
+    J = jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(J / cc.cap))
+    B = J.shape[0]
+    sm = cc.smoothing
+    rel = 1.0 - metrics.smooth_bounds(stats, gains, sm) / jnp.maximum(gains.l, 1e-6)
+
+    def over(x, limit):  # the residual of `cost.hinge`: hinge = over²
+        return jax.nn.relu(x / limit - 1.0)
+
+    parts = [
+        _safe_sqrt(flight_weights(cc, J) * J),
+        jnp.sqrt(cc.w_tilt / B) * over(metrics.smooth_tilt(stats, sm), cc.max_tilt),
+        jnp.sqrt(cc.w_chatter) * over(jnp.mean(cost.chatter(cfg, stats), axis=0),
+                                      cc.max_chatter * prob.ref.chatter),
+    ]
+    if cfg.controller != "baseline":
+        parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))
+    if getattr(cfg, "actuator_limits", False):
+        parts.append(jnp.sqrt(cc.w_saturation / B)
+                     * over(metrics.smooth_saturation(stats), cc.max_saturation))
+    return jnp.concatenate(parts), jnp.sum(diverged)
+
+
+def residuals(obj: Objective, theta, problems, base):
+    """(r, n_diverged) over every problem, scaled so that ‖r‖² = `cost.loss` (mean over
+    problems)."""
+    gains = obj.to_gains(theta, base)
+    out = [problem_residuals(cfg, obj.cc, p, gains) for cfg, p in zip(obj.cfgs, problems)]
+    scale = jnp.sqrt(1.0 / len(out))
+    return scale * jnp.concatenate([r for r, _ in out]), sum(n for _, n in out)
+
+
+class LmState(NamedTuple):
+    point: dict  # θ at which r, J were evaluated
+    r: jnp.ndarray  # (m,) residuals at `point`
+    J: jnp.ndarray  # (m, n) their Jacobian wrt the flattened θ
+    n_div: jnp.ndarray  # () diverged training flights at `point`
+    mu: jnp.ndarray  # () damping μ (relative to diag JᵀJ)
+    nu: jnp.ndarray  # () Nielsen's growth factor of μ after a failed trial
+    n_jac: jnp.ndarray  # () Jacobians evaluated so far
+    n_fwd: jnp.ndarray  # () trial forward passes so far
+
+
+def jacobian(obj, theta, problems, base):
+    """(r, J = ∂r/∂x, n_diverged) at θ, x the flattened θ: one `jax.jacfwd` pass."""
+    x, unravel = ravel_pytree(theta)
+
+    def f(x):
+        r, n_div = obj.residuals(unravel(x), problems, base)
+        return r, (r, n_div)
+
+    J, (r, n_div) = jax.jacfwd(f, has_aux=True)(x)
+    return r, J, n_div.astype(jnp.int32)
+
+
+@functools.partial(jax.jit, static_argnums=(3, 4))
+def _lm_update(state: LmState, theta, problems, obj: Objective, max_trials: int, base):
+    x, unravel = ravel_pytree(theta)
+    fresh = ~_same(theta, state.point)
+    r, J, n_div = jax.lax.cond(fresh, lambda: jacobian(obj, theta, problems, base),
+                               lambda: (state.r, state.J, state.n_div))
+    n_div = n_div.astype(state.n_div.dtype)
+    # back at the same point: the last step was refused (by the safeguard or by every trial)
+    mu = jnp.where(fresh, state.mu, state.mu * state.nu)
+    nu = jnp.where(fresh, state.nu, 2.0 * state.nu)
+    A, g = J.T @ J, J.T @ r
+    D = jnp.maximum(jnp.diag(A), 1e-12 * jnp.max(jnp.diag(A)) + 1e-30)
+    f0 = r @ r
+
+    def trial(c):
+        mu, nu, _, _, k = c
+        d = jnp.linalg.solve(A + mu * jnp.diag(D), -g)
+        pred = -(2.0 * g @ d + d @ A @ d)  # ‖r‖² − ‖r + J d‖² > 0
+        f1, aux = obj.loss(unravel(x + d), problems, base)
+        gain = (f0 - f1) / pred
+        ok = jnp.isfinite(f1) & (gain > 0) & (aux["n_diverged"] <= n_div)
+        mu_ok = mu * jnp.maximum(1.0 / 3.0, 1.0 - (2.0 * jnp.minimum(gain, 1.0) - 1.0) ** 3)
+        return (jnp.where(ok, mu_ok, mu * nu), jnp.where(ok, 2.0, 2.0 * nu), d, ok, k + 1)
+
+    init = (mu, nu, jnp.zeros_like(x), jnp.zeros((), bool), jnp.zeros((), jnp.int32))
+    mu, nu, d, ok, k = jax.lax.while_loop(lambda c: ~c[3] & (c[4] < max_trials), trial, init)
+    d = jnp.where(ok, d, 0.0)
+    return unravel(d), LmState(theta, r, J, n_div, mu, nu,
+                               state.n_jac + fresh.astype(state.n_jac.dtype), state.n_fwd + k)
+
+
+def lm(obj: Objective, base, problems, mu0: float = 1e-2, max_trials: int = 6) -> Method:
+    """Levenberg–Marquardt with Marquardt scaling; at most `max_trials` forward passes per step."""
+    def init(theta):
+        x = ravel_pytree(theta)[0]
+        r = jax.eval_shape(lambda: obj.residuals(theta, problems, base)[0])
+        z = jnp.zeros((), jnp.int32)
+        nowhere = jax.tree.map(lambda v: jnp.full_like(v, jnp.nan), theta)  # no θ equals it
+        return LmState(nowhere, jnp.zeros(r.shape, x.dtype), jnp.zeros(r.shape + x.shape, x.dtype),
+                       z, jnp.asarray(mu0, x.dtype), jnp.asarray(2.0, x.dtype), z, z)
+
+    def update(_, state, theta):
+        return _lm_update(state, theta, problems, obj, max_trials, base)
+
+    return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
+
+
+def make(name: str, obj: Objective, base, problems) -> Method:
+    return {"lbfgs": lbfgs, "lm": lm}[name](obj, base, problems)
+
+
+def evaluations(state) -> dict:
+    """Derivative work a curvature method's state has counted (see the module docstring)."""
+    return dict(vg=int(getattr(state, "n_vg", 0)), jac=int(getattr(state, "n_jac", 0)),
+                fwd=int(getattr(state, "n_fwd", 0)))
