@@ -26,7 +26,7 @@ import numpy as np
 import optax
 
 from dobjax.params import Gains, paper_gains, validate
-from tuning import cost, gate, training, uncertainty
+from tuning import cost, curvature, gate, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
 
@@ -133,7 +133,10 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--dt", type=float, default=1e-3, help="RK4 step [s]")
     p.add_argument("--steps", type=int, default=20, help="optimizer steps")
     p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
-    p.add_argument("--optimizer", default="adam", choices=sorted(OPTIMIZERS), help="optax method")
+    p.add_argument("--optimizer", default="adam",
+                   choices=sorted(OPTIMIZERS) + list(curvature.METHODS),
+                   help="optax first-order method (with --lr, --clip), or lbfgs (zoom line search) "
+                        "or lm (Levenberg-Marquardt): tuning.curvature")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
     p.add_argument("--objective", default="mean+cvar", choices=cost.OBJECTIVES,
                    help="over flights: mean, CVaR of the worst --alpha, or their average")
@@ -269,20 +272,30 @@ def setup(args):
     return scen, cc, cfgs, problems, paper, base
 
 
+def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
+    """The optimizer `descent_step` runs: a curvature method of `tuning.curvature` (`lbfgs`, `lm`),
+    or an optax first-order one (after gradient clipping) on `make_value_and_grad`."""
+    if args.optimizer in curvature.METHODS:
+        return curvature.make(args.optimizer, curvature.Objective(cfgs, cc, to_gains), base,
+                              problems)
+    opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
+    return curvature.Method(opt.init, make_value_and_grad(cfgs, cc, base, args.mode),
+                            jax.jit(opt.update))
+
+
 def tune(args, cfgs, cc, problems, base):
     """The safeguarded descent; returns (best θ, history, wall time [s])."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     theta = to_theta(base, args.tune_filters)
-    opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
-    tree = (theta, opt.init(theta), theta)  # decision variables, optimizer state, best point
+    method = make_method(args, cfgs, cc, base, problems)
+    tree = (theta, method.init(theta), theta)  # decision variables, optimizer state, best point
     meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
     if args.resume:
         if not ckpt.exists():
             raise ValueError(f"--resume: no checkpoint {ckpt}")
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
-    vg = make_value_and_grad(cfgs, cc, base, args.mode)
-    update = jax.jit(opt.update)
+    vg, update = method.vg, method.update
 
     from tqdm import tqdm
 
