@@ -109,7 +109,7 @@ class Scenario1:
                 math.tan(theta), math.sin(psi), math.cos(psi))
         b = self.model(X, trig)
         dhat = zd + P["Ld"] * X[DOB_ROWS] / h  # eq (27) with L = L_d B_d⁺ (29)
-        x1, x2, x3, x4, x5, x6 = X[0:2], X[2:4], X[4:6], X[6:8], X[8:10], X[10:12]
+        x1, x2, x4, x5, x6 = X[0:2], X[2:4], X[6:8], X[8:10], X[10:12]
 
         # Altitude and heading, eqs (67)–(78).
         z51 = y[4] - x5

@@ -1,11 +1,16 @@
-"""Closed-loop throughput: `simulate_batch` (one jitted, vmapped `lax.scan`) vs a Python loop.
+"""Closed-loop throughput: `simulate_batch` against a plain NumPy loop of the same flight.
 
-    python -m benchmarks.throughput [--horizon S] [--batches 1 64 1024] [--repeats N] [--x64]
+    python -m benchmarks.throughput [--horizon 2] [--batches 1 64 1024] [--repeats 3] [--x64]
+        [--numpy-horizon 0.5] [--platform cpu|cuda] [--out results/benchmarks/throughput.txt]
 
-Scenario 1 (wind, gusts, Dryden, failure; `sat`), dt = 1 ms. Every timing excludes compilation: each
-function is called once to compile, then timed on later calls (best of `--repeats`) with
-`block_until_ready`. The baseline is the same flight stepped by a plain Python loop over one jitted
-RK4 step built from `dobjax.sim` internals, as `sim.rollout` builds it (without logging).
+Scenario 1 (wind, gusts, Dryden, failure; `sat`), dt = 1 ms. Each figure is seed-steps/s (flights
+× RK4 steps per wall second, logging included) and its ratio to `benchmarks/numpy_loop.py` (the
+same flight as a float64 NumPy loop, one flight, timed in this run). simulate_batch is timed after
+a compiling call (best of `--repeats`, `block_until_ready`); its compile_s is the first call minus
+that, with no persistent cache. The batch is split over every local device; on CPU this benchmark
+starts one device per core (`tuning.io.configure_jax`; JAX_NUM_CPU_DEVICES overrides), and the
+"1 device" rows fly the same batch on the first device alone. The machine and its load average
+(other processes share the cores) are printed with the table.
 """
 
 from __future__ import annotations
@@ -18,9 +23,9 @@ import time
 
 import jax
 import jax.numpy as jnp
-import numpy as np
 
-from tuning.io import check_flags, cli_errors
+from benchmarks import numpy_loop
+from tuning.io import check_flags, cli_errors, write_atomic
 
 
 def cpu_model() -> str:
@@ -35,61 +40,66 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
+def load() -> str:
+    one, five, fifteen = os.getloadavg()
+    return f"load average {one:.2f} {five:.2f} {fifteen:.2f} on {os.cpu_count()} logical cores"
+
+
 def machine() -> str:
     """One line per fact about where this ran."""
-    devices = ", ".join(str(d) for d in jax.devices())
+    kinds = sorted({d.device_kind for d in jax.devices()})
     return "\n".join([
         f"platform: {platform.platform()}",
         f"cpu: {cpu_model()} ({os.cpu_count()} logical cores)",
-        f"python {platform.python_version()}, jax {jax.__version__}, "
-        f"backend {jax.default_backend()} [{devices}]",
+        f"python {platform.python_version()}, jax {jax.__version__}, backend "
+        f"{jax.default_backend()}: {jax.device_count()} x {', '.join(kinds)}",
     ])
 
 
 def timed(fn, repeats: int):
-    """(seconds of the first call, compile included; best of `repeats` later calls, result)."""
+    """(seconds of the first call, compile included; best of `repeats` later calls)."""
     start = time.perf_counter()
-    out = jax.block_until_ready(fn())
+    jax.block_until_ready(fn())
     first = time.perf_counter() - start
     best = float("inf")
     for _ in range(repeats):
         start = time.perf_counter()
-        out = jax.block_until_ready(fn())
+        jax.block_until_ready(fn())
         best = min(best, time.perf_counter() - start)
-    return first, best, out
+    return first, best
 
 
-def rk4_step(cfg, params, gains, key):
-    """One jitted closed-loop RK4 step (s, k) -> s, noise and failure held as in `sim.rollout`."""
-    from dobjax import sim, wind
-
-    def step(s, k):
-        n = wind.noise(key, k, cfg.noise_every) if cfg.dryden else jnp.zeros(3)
-
-        def field(t, state):
-            return sim.vector_field(t, state, n, k * cfg.dt, cfg, params, gains)[0]
-
-        return sim.rk4(field, k * cfg.dt, s, cfg.dt)
-
-    return jax.jit(step)
+def numpy_rate(horizon: float, repeats: int) -> float:
+    """Steps per second of the NumPy loop over one `horizon`-second scenario-1 flight."""
+    sim = numpy_loop.Scenario1()
+    noise = numpy_loop.noise_samples(horizon)
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        sim.fly(horizon, noise)
+        best = min(best, time.perf_counter() - start)
+    return round(horizon / sim.p["dt"]) / best
 
 
-def python_loop(step, s0, n_steps: int):
-    """Step `n_steps` times from s0, one dispatch per step."""
-    s = s0
-    for k in range(n_steps):
-        s = step(s, k)
-    return s
+HEADER = (f"{'method':<34} {'batch':>6} {'compile_s':>9} {'wall_s':>9} {'seed-steps/s':>12} "
+          f"{'x numpy':>8}")
 
 
-def row(name, batch, n_steps, horizon, compile_s, wall) -> str:
-    steps = batch * n_steps / wall
-    return (f"{name:<22} {batch:>6} {compile_s:>10.2f} {wall:>10.4f} {steps:>14.4g} "
-            f"{n_steps / wall:>14.4g} {batch * horizon / wall:>12.4g}")
+def row(name: str, batch: int, steps_per_s: float, base: float, compile_s=None, wall=None) -> str:
+    c = "" if compile_s is None else f"{compile_s:.2f}"
+    w = "" if wall is None else f"{wall:.4f}"
+    return f"{name:<34} {batch:>6} {c:>9} {w:>9} {steps_per_s:>12.4g} {steps_per_s / base:>8.1f}"
 
 
-HEADER = (f"{'method':<22} {'batch':>6} {'compile_s':>10} {'wall_s':>10} {'flight-steps/s':>14} "
-          f"{'steps/s/flight':>14} {'sim-s/wall-s':>12}")
+def batch_row(name, cfg, params, gains, batch: int, base: float, repeats: int,
+              devices=None) -> str:
+    """Time simulate_batch over `batch` seeds of (cfg, params, gains); one table row."""
+    from dobjax import simulate_batch
+
+    keys = jax.random.split(jax.random.PRNGKey(0), batch)
+    first, wall = timed(lambda: simulate_batch(cfg, params, gains, keys, devices=devices),
+                        repeats)
+    return row(name, batch, batch * cfg.n_steps / wall, base, first - wall, wall)
 
 
 def main(argv=None) -> int:
@@ -97,50 +107,45 @@ def main(argv=None) -> int:
     ap.add_argument("--horizon", type=float, default=2.0, help="flight length [s] (default 2)")
     ap.add_argument("--batches", type=int, nargs="+", default=[1, 64, 1024])
     ap.add_argument("--repeats", type=int, default=3, help="timed calls per size (default 3)")
-    ap.add_argument("--platform", default="cpu", help="jax platform (default cpu)")
+    ap.add_argument("--numpy-horizon", type=float, default=0.5,
+                    help="flight length of the NumPy baseline [s] (default 0.5)")
+    ap.add_argument("--platform", help="jax platform, e.g. cpu or cuda (default: JAX's choice)")
     ap.add_argument("--x64", action="store_true", help="float64 (default float32)")
+    ap.add_argument("--out", default="results/benchmarks/throughput.txt",
+                    help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
-    check_flags(args, positive=("horizon", "batches", "repeats"))
-    jax.config.update("jax_platforms", args.platform)
+    check_flags(args, positive=("horizon", "batches", "repeats", "numpy_horizon"))
+    jax.config.update("jax_enable_compilation_cache", False)  # compile_s: a cold compile
+    if args.platform:
+        jax.config.update("jax_platforms", args.platform)
     jax.config.update("jax_enable_x64", args.x64)
 
-    from dobjax import scenarios, sim, simulate_batch  # after the platform is chosen
+    from dobjax import scenarios  # after the platform is chosen
+
+    lines = []
+
+    def say(line: str) -> None:
+        print(line, flush=True)
+        lines.append(line)
 
     cfg, params, gains = scenarios.scenario1(horizon=args.horizon)
-    key = jax.random.PRNGKey(0)
-    n = cfg.n_steps
-    print(machine())
-    print(f"scenario 1 (sat), horizon {args.horizon:g} s = {n} RK4 steps of {cfg.dt * 1e3:g} ms, "
-          f"dtype {jnp.zeros(()).dtype}, logged every {cfg.log_every} steps; "
-          f"wall_s = best of {args.repeats} calls after a compiling call, "
-          f"compile_s = first call − wall_s")
-    print(HEADER)
-    results = {}
+    say(machine())
+    say(f"before: {load()}")
+    say(f"scenario 1 (sat), {args.horizon:g} s flights = {cfg.n_steps} RK4 steps of "
+        f"{cfg.dt * 1e3:g} ms, dtype {jnp.zeros(()).dtype}, logged every {cfg.log_every} steps")
+    base = numpy_rate(args.numpy_horizon, args.repeats)
+    say(HEADER)
+    say(row(f"numpy loop, float64 ({args.numpy_horizon:g} s)", 1, base, base))
+    n_dev = jax.local_device_count()
     for batch in args.batches:
-        keys = jax.random.split(key, batch)
-        first, wall, traj = timed(lambda k=keys: simulate_batch(cfg, params, gains, k),
-                                  args.repeats)
-        results[batch] = (wall, traj)
-        print(row("simulate_batch", batch, n, args.horizon, first - wall, wall), flush=True)
-
-    step = rk4_step(cfg, params, gains, jax.random.split(key, 1)[0])  # = flight 0 of batch 1
-    s0 = sim.initial_state(cfg, params, gains)
-    start = time.perf_counter()
-    jax.block_until_ready(step(s0, 0))
-    compile_s = time.perf_counter() - start
-    _, loop_wall, s_end = timed(lambda: python_loop(step, s0, n), args.repeats)
-    print(row("python loop, jit step", 1, n, args.horizon, compile_s, loop_wall))
-
-    if 1 in results:
-        wall1, traj1 = results[1]
-        diff = float(np.max(np.abs(np.asarray(traj1.X[0, -1]) - np.asarray(s_end.X))))
-        print(f"loop vs simulate_batch(1), final state: max |ΔX| = {diff:.2e}")
-        print(f"speed-up of simulate_batch over the loop, per flight (batch 1): "
-              f"{loop_wall / wall1:.1f}x")
-    for batch, (wall, _) in results.items():
-        if batch > 1:
-            print(f"speed-up in flight-steps/s, batch {batch} vs loop: "
-                  f"{batch * loop_wall / wall:.1f}x")
+        say(batch_row(f"simulate_batch, {n_dev} device(s)", cfg, params, gains, batch, base,
+                      args.repeats))
+    if n_dev > 1:
+        say(batch_row("simulate_batch, 1 device", cfg, params, gains, max(args.batches), base,
+                      args.repeats, devices=jax.local_devices()[:1]))
+    say(f"after: {load()}")
+    if args.out:
+        write_atomic(args.out, "\n".join(lines) + "\n")
     return 0
 
 

@@ -21,11 +21,14 @@ costs no controller evaluation: 4 per period instead of 4 per RK4 step.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
+import numpy as np
+from jax.sharding import Mesh, PartitionSpec
 
 from dobjax import controller, faults, wind
 from dobjax import model as dynamics
@@ -288,21 +291,48 @@ def simulate(cfg: Config, params: Params, gains: Gains, key, model_params=None) 
     return _rollout(cfg, params, gains, key, model_params)
 
 
-def _batched(cfg, params, gains, keys, params_axis, model_params):
-    return jax.vmap(rollout, in_axes=(None, params_axis, None, 0, None))(cfg, params, gains, keys,
-                                                                        model_params)
+@functools.cache
+def _batched(cfg: Config, params_axis, devices: tuple):
+    """jit(vmap(rollout)), split over `devices` with `shard_map` when there are several."""
+    def run(params, gains, keys, model_params):
+        return jax.vmap(rollout, in_axes=(None, params_axis, None, 0, None))(cfg, params, gains,
+                                                                            keys, model_params)
+
+    if len(devices) == 1:
+        return jax.jit(run)
+    mesh = Mesh(np.array(devices), ("batch",))
+    batch, whole = PartitionSpec("batch"), PartitionSpec()
+    return jax.jit(jax.shard_map(run, mesh=mesh, out_specs=batch, check_vma=False,
+                                 in_specs=(batch if params_axis == 0 else whole, whole, batch,
+                                           whole)))
 
 
-_batched_jit = jax.jit(_batched, static_argnums=(0, 4))
+def _pad(tree, n: int):
+    """Repeat the last entry along axis 0 until the length is n."""
+    return jax.tree.map(lambda x: jnp.concatenate([x, jnp.repeat(x[-1:], n - x.shape[0], 0)]),
+                        tree)
 
 
 def simulate_batch(cfg: Config, params: Params, gains: Gains, keys, batched_params: bool = False,
-                   model_params=None):
+                   model_params=None, devices=None):
     """vmap over keys (B, …) and, with `batched_params`, over a Params with leading axis B.
 
     `model_params` (unbatched): the controller's model, e.g. the nominal Params (see `fold`).
+    The batch is split over `devices` (default: every local device, e.g. one per CPU core when
+    JAX is started with several CPU devices; see `tuning.io.configure_jax`), padded to a
+    multiple of their number. Several devices fuse differently from one, so results agree with
+    a single device to rounding, not bitwise.
     """
     validate(cfg, params, gains, batched_params)
     if model_params is not None:
         validate(cfg, model_params, gains)
-    return _batched_jit(cfg, params, gains, keys, 0 if batched_params else None, model_params)
+    n = keys.shape[0]
+    devices = tuple(jax.local_devices() if devices is None else devices)[:max(n, 1)]
+    keys = jax.device_put(keys, devices[0]) if len(devices) == 1 else jnp.asarray(keys)
+    padded = -(-n // len(devices)) * len(devices)
+    if padded != n:
+        keys = _pad(keys, padded)
+        params = _pad(jax.tree.map(jnp.asarray, params), padded) if batched_params else params
+    fn = _batched(cfg, 0 if batched_params else None, devices)
+    traj = fn(params, gains, keys, model_params)
+    return jax.tree.map(lambda x: x[:n], traj) if padded != n else traj

@@ -1,4 +1,4 @@
-"""Atomic file writes, strict JSON and the one-line-error convention of the command-line tools."""
+"""Atomic file writes, strict JSON, the one-line-error convention and the JAX set-up of the CLIs."""
 
 from __future__ import annotations
 
@@ -114,8 +114,42 @@ def read_yaml(path, error: type[ValueError]):
         raise error(f"{path}: not valid YAML{line}") from None
 
 
+CACHE_ENV = "DOBJAX_CACHE_DIR"  # persistent compilation cache folder; empty: no cache
+DEFAULT_CACHE = "~/.cache/dobjax/jax"
+
+
+def configure_jax() -> None:
+    """JAX's persistent compilation cache, and one CPU device per core.
+
+    The cache lives in $DOBJAX_CACHE_DIR (default ~/.cache/dobjax/jax; set it empty to turn it
+    off): a second run of the same command loads its programs instead of compiling them.
+    Several CPU devices let `simulate_batch` and the sweep split their batch over the cores; a
+    device count the user chose (JAX_NUM_CPU_DEVICES, or XLA_FLAGS'
+    --xla_force_host_platform_device_count) is kept, and so is a JAX already started.
+    """
+    import jax
+
+    folder = os.environ.get(CACHE_ENV, DEFAULT_CACHE)
+    if folder:
+        jax.config.update("jax_compilation_cache_dir", str(Path(folder).expanduser()))
+    chosen = ("JAX_NUM_CPU_DEVICES" in os.environ
+              or "xla_force_host_platform_device_count" in os.environ.get("XLA_FLAGS", ""))
+    if not chosen:
+        with contextlib.suppress(RuntimeError):  # JAX already started: its devices stay
+            jax.config.update("jax_num_cpu_devices", _cores())
+
+
+def _cores() -> int:
+    """CPU cores this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
+
+
 def cli_errors(main):
-    """Run `main()`; a ValueError / OSError becomes `error: …` on one line and exit status 2."""
+    """Set up JAX (`configure_jax`), run `main()`; a ValueError / OSError becomes `error: …` on
+    one line and exit status 2."""
+    configure_jax()
     try:
         return main()
     except (ValueError, OSError) as exc:
