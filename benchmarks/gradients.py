@@ -1,131 +1,152 @@
-"""Gradient cost: forward pass vs value_and_grad (reverse + checkpoint, forward mode), and memory.
+"""Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
-    python -m benchmarks.gradients [--horizons 5 10 20 50] [--seeds 16 64 256] [--repeat 2]
+    python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
+        [--out results/benchmarks/gradients.txt]
 
-For each (horizon, seeds) it times, after a compiling call, the tuning loss forward only, the
-reverse-mode value_and_grad (nested checkpointed scans) and the forward-mode gradient (jacfwd over
-the 16 decision variables k, l, L_d, ε), and reads each compiled program's temporary memory from
-XLA (`memory_analysis().temp_size_in_bytes`: what the program needs beyond its inputs and
-outputs). Times and memory are printed as ratios to the forward pass of the same row. The last
-table compiles (without running) reverse mode *without* checkpointing, as the memory baseline.
+The loss is the mean over seeds of one flight's mean squared position error (x, y, z against the
+set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
+respect to every gain (k, l, L_d, a, ε). For each size (horizon [s] x seeds) both programs are
+lowered (`jax.jit(f).lower`, tracing and autodiff) and compiled (`.compile()`, XLA) ahead of time:
+cold into an empty persistent compilation cache, then warm (`jax.clear_caches()`, lowered and
+compiled again, so XLA's part is read from that cache). Run time is the best of `--repeat` calls of
+the compiled program; the value_and_grad figures are also given as a ratio to the forward pass of
+the same size in this run. Memory is XLA's analysis of the compiled program (arguments + outputs +
+temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
-import platform
+import tempfile
 import time
 
 import jax
-import numpy as np
+import jax.numpy as jnp
 
-from dobjax import scenarios
-from tuning import cost, optimize
-from tuning.io import check_flags, cli_errors
-
-
-def compiled(fn, theta, keys, cfg, cc, params, gains):
-    """Ahead-of-time compile once: the same executable is timed and its memory read."""
-    return fn.lower(theta, keys, cfg, cc, params, gains).compile()
+from benchmarks.throughput import load, machine
+from tuning.io import check_flags, cli_errors, write_atomic
 
 
-def best_time(exe, *dynamic, repeat: int) -> float:
-    jax.block_until_ready(exe(*dynamic))  # warm
+@dataclasses.dataclass
+class Program:
+    lower_s: float  # tracing, autodiff, lowering to StableHLO [s]
+    compile_s: float  # XLA compile, empty persistent cache [s]
+    warm_s: float  # lower + compile again with the persistent cache filled [s]
+    peak_mb: float  # arguments + outputs + temporaries [MiB]
+    exe: object
+
+
+def tracking_loss(horizon: float):
+    """(loss(gains, keys), gains): scenario 1 with tanh, the mean squared position error."""
+    from dobjax import fold, scenarios
+
+    cfg, params, gains = scenarios.scenario1(horizon=horizon, disc="tanh")
+    target = jnp.concatenate([jnp.asarray(params.x1d), jnp.asarray(params.x5d)[:1]])
+
+    def update(acc, smp):
+        e = smp["X"][jnp.array([0, 1, 8])] - target
+        return acc + e @ e, None
+
+    def loss(g, keys):
+        def one(key):
+            return fold(cfg, params, g, key, update, jnp.zeros(()))[0] / cfg.n_log
+
+        return jnp.mean(jax.vmap(one)(keys))
+
+    return loss, jax.tree.map(jnp.asarray, gains)
+
+
+def build(fn, *args) -> Program:
+    """Lower and compile `fn` cold, then again warm from the persistent cache."""
+    t0 = time.perf_counter()
+    lowered = jax.jit(fn).lower(*args)
+    t1 = time.perf_counter()
+    exe = lowered.compile()
+    t2 = time.perf_counter()
+    jax.clear_caches()
+    jax.jit(fn).lower(*args).compile()
+    t3 = time.perf_counter()
+    mem = exe.memory_analysis()
+    peak = (mem.argument_size_in_bytes + mem.output_size_in_bytes
+            + mem.temp_size_in_bytes) / 2**20
+    return Program(t1 - t0, t2 - t1, t3 - t2, peak, exe)
+
+
+def best_time(exe, *args, repeat: int) -> float:
     best = float("inf")
     for _ in range(repeat):
         t0 = time.perf_counter()
-        jax.block_until_ready(exe(*dynamic))
+        jax.block_until_ready(exe(*args))
         best = min(best, time.perf_counter() - t0)
     return best
 
 
-def temp_mb(exe) -> float:
-    return exe.memory_analysis().temp_size_in_bytes / 2**20
+def parse_size(text: str) -> tuple[float, int]:
+    """'10x64' → (10.0, 64): horizon [s] x seeds, both positive."""
+    try:
+        horizon, seeds = text.lower().split("x")
+        size = float(horizon), int(seeds)
+    except ValueError:
+        size = (0, 0)
+    if not (size[0] > 0 and size[1] > 0 and size[0] < float("inf")):
+        raise argparse.ArgumentTypeError(f"size must look like 10x64, got {text!r}")
+    return size
 
 
-def problem(horizon: float, seeds: int, checkpoint: bool = True):
-    cfg, params, gains = scenarios.scenario1(horizon=horizon, disc="tanh", checkpoint=checkpoint)
-    theta = optimize.to_theta(gains, tune_filters=False)
-    return cfg, cost.CostConfig(), params, gains, theta, optimize.seed_keys(0, 0, seeds)
+HEADER = (f"{'T [s]':>5} {'seeds':>5} {'program':<14} | {'lower':>6} {'compile':>7} {'warm':>6} | "
+          f"{'run [s]':>8} {'x fwd':>6} | {'peak MiB':>8}")
 
 
-def row(horizon: float, seeds: int, repeat: int) -> dict:
-    cfg, cc, params, gains, theta, keys = problem(horizon, seeds)
-    fwd = jax.jit(optimize._loss, static_argnums=(2, 3))
-    r = dict(horizon=horizon, seeds=seeds)
-    for name, fn in (("forward", fwd), ("reverse", optimize._reverse),
-                     ("jacfwd", optimize._forward)):
-        exe = compiled(fn, theta, keys, cfg, cc, params, gains)
-        r[f"{name}_s"] = best_time(exe, theta, keys, params, gains, repeat=repeat)
-        r[f"{name}_mb"] = temp_mb(exe)
-    return r
-
-
-def memory_table(horizons, seeds: int) -> None:
-    """Reverse-mode XLA temp memory against horizon, with and without checkpointing."""
-    print(f"reverse mode, {seeds} seeds: XLA temp memory [MB] (compiled, not run)")
-    print(f"{'T [s]':>6} {'checkpointed':>12} {'plain':>10} {'plain/ckpt':>10}")
-    mem = []
-    for h in horizons:
-        row = []
-        for ckpt in (True, False):
-            cfg, cc, params, gains, theta, keys = problem(h, seeds, checkpoint=ckpt)
-            row.append(temp_mb(compiled(optimize._reverse, theta, keys, cfg, cc, params, gains)))
-        mem.append(row[0])
-        print(f"{h:6g} {row[0]:12.2f} {row[1]:10.1f} {row[1] / row[0]:10.0f}", flush=True)
-    slope = np.polyfit(np.log(horizons), np.log(mem), 1)[0]
-    print(f"checkpointed memory ∝ T^{slope:.2f} (√T: 0.50; storing every step: 1.00)")
+def line(horizon, seeds, name, p: Program, run=None, fwd=None) -> str:
+    timing = f"{run:8.3f} {run / fwd:6.2f}" if run is not None else f"{'':8} {'':6}"
+    return (f"{horizon:5g} {seeds:5d} {name:<14} | {p.lower_s:6.2f} {p.compile_s:7.2f} "
+            f"{p.warm_s:6.2f} | {timing} | {p.peak_mb:8.1f}")
 
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--horizons", type=float, nargs="+", default=[5, 10, 20, 50])
-    ap.add_argument("--seeds", type=int, nargs="+", default=[16, 64, 256])
-    ap.add_argument("--repeat", type=int, default=2, help="timed calls per entry (best kept)")
-    ap.add_argument("--memory-only", action="store_true",
-                    help="only compile reverse mode and print its memory against horizon")
-    ap.add_argument("--grid", action="store_true",
-                    help="every (horizon, seeds) pair; default: horizons at the first seed count, "
-                         "seed counts at the first horizon")
+    ap.add_argument("--sizes", type=parse_size, nargs="+", default=[(10, 64), (50, 64)],
+                    help="horizon x seeds to time (default 10x64 50x64)")
+    ap.add_argument("--memory", type=parse_size, nargs="*", default=[(50, 256)],
+                    help="horizon x seeds to compile for memory only (default 50x256)")
+    ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
+    ap.add_argument("--out", default="results/benchmarks/gradients.txt",
+                    help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
-    check_flags(args, positive=("horizons", "seeds", "repeat"))
-    print(f"machine: {platform.platform()}, {os.cpu_count()} CPUs, jax {jax.__version__}, "
-          f"backend {jax.default_backend()}, dtype float32")
-    if args.memory_only:
-        return memory_table(args.horizons, args.seeds[0])
-    pairs = ([(h, s) for h in args.horizons for s in args.seeds] if args.grid else
-             [(h, args.seeds[0]) for h in args.horizons] +
-             [(args.horizons[0], s) for s in args.seeds[1:]])
-    print("time: best of --repeat calls after a compiling call; memory: XLA temp buffers")
-    head = (f"{'T [s]':>6} {'seeds':>5} | {'fwd [s]':>8} {'rev/fwd':>7} {'jacfwd/fwd':>10} | "
-            f"{'fwd MB':>7} {'rev MB':>7} {'rev/fwd':>7} {'jacfwd MB':>9}")
-    print(head)
-    print("-" * len(head))
-    rows = []
-    for h, s in pairs:
-        r = row(h, s, args.repeat)
-        rows.append(r)
-        print(f"{h:6g} {s:5d} | {r['forward_s']:8.3f} {r['reverse_s'] / r['forward_s']:7.2f} "
-              f"{r['jacfwd_s'] / r['forward_s']:10.2f} | {r['forward_mb']:7.1f} "
-              f"{r['reverse_mb']:7.1f} {r['reverse_mb'] / max(r['forward_mb'], 1e-9):7.1f} "
-              f"{r['jacfwd_mb']:9.1f}", flush=True)
-    by_h = [r for r in rows if r["seeds"] == args.seeds[0]]
-    if len(by_h) > 1:
-        T = np.array([r["horizon"] for r in by_h])
-        mem = np.array([r["reverse_mb"] for r in by_h])
-        slope = np.polyfit(np.log(T), np.log(mem), 1)[0]
-        print(f"reverse-mode memory ∝ T^{slope:.2f} over T = {T.tolist()} s "
-              f"(√T would be 0.50, storing every step 1.00)")
-    print("\nbaseline: reverse mode without checkpointing (compiled, not run)")
-    for h in args.horizons[:2]:
-        cfg, cc, params, gains, theta, keys = problem(h, args.seeds[0], checkpoint=False)
-        plain = temp_mb(compiled(optimize._reverse, theta, keys, cfg, cc, params, gains))
-        cfg = dataclasses.replace(cfg, checkpoint=True)
-        ckpt = temp_mb(compiled(optimize._reverse, theta, keys, cfg, cc, params, gains))
-        print(f"T = {h:g} s, {args.seeds[0]} seeds: {plain:9.1f} MB without checkpointing, "
-              f"{ckpt:7.1f} MB with ({plain / ckpt:.0f}x less)", flush=True)
+    check_flags(args, positive=("repeat",))
+    cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
+    jax.config.update("jax_compilation_cache_dir", cache.name)
+    lines = []
+
+    def say(text: str) -> None:
+        print(text, flush=True)
+        lines.append(text)
+
+    say(machine())
+    say(f"before: {load()}")
+    say("scenario 1, tanh, float32; times in seconds: lower = trace + autodiff, compile = XLA "
+        "(cold cache), warm = both again from the persistent cache; run = best of "
+        f"{args.repeat}; x fwd = run / forward run of the same size")
+    say(HEADER)
+    for horizon, seeds in args.sizes:
+        loss, gains = tracking_loss(horizon)
+        keys = jax.random.split(jax.random.PRNGKey(0), seeds)
+        fwd = build(loss, gains, keys)
+        t_fwd = best_time(fwd.exe, gains, keys, repeat=args.repeat)
+        say(line(horizon, seeds, "forward", fwd, t_fwd, t_fwd))
+        vg = build(jax.value_and_grad(loss), gains, keys)
+        t_vg = best_time(vg.exe, gains, keys, repeat=args.repeat)
+        say(line(horizon, seeds, "value_and_grad", vg, t_vg, t_fwd))
+    for horizon, seeds in args.memory:
+        loss, gains = tracking_loss(horizon)
+        keys = jax.random.split(jax.random.PRNGKey(0), seeds)
+        say(line(horizon, seeds, "value_and_grad", build(jax.value_and_grad(loss), gains, keys))
+            + "  (compiled, not run)")
+    say(f"after: {load()}")
+    cache.cleanup()
+    if args.out:
+        write_atomic(args.out, "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

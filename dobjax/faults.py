@@ -66,8 +66,13 @@ def failure_matrix(lam, params: Params):
 
 
 def apply_failure(U, t, params: Params):
-    """Inputs acting on the body after the failure at t_fail (a traced float), eq (17)."""
-    return jnp.where(t >= params.t_fail, failure_matrix(params.lam, params) @ U, U)
+    """Inputs acting on the body after the failure at t_fail (a traced float), eq (17).
+
+    Ū = Mix · diag(λ, 1, 1, 1) · Mix⁻¹ U = U + (λ − 1) T₁ Mix e₁, T₁ = (Mix⁻¹ U)₁ the front rotor's
+    thrust: `failure_matrix` @ U in closed form, without a 4 × 4 inverse at every evaluation.
+    """
+    lost = (params.lam - 1.0) * unmix(U, params)[0]
+    return jnp.where(t >= params.t_fail, U + lost * mixer(params)[:, 0], U)
 
 
 def lag_rate(U_act, U_cmd, params: Params):

@@ -173,14 +173,30 @@ def _axpy(a, x, y):
     return jax.tree.map(lambda xi, yi: yi + a * xi, x, y)
 
 
-def rk4(fun, t, s, dt):
-    """One classical Runge–Kutta step of ṡ = fun(t, s)."""
-    k1 = fun(t, s)
-    k2 = fun(t + dt / 2, _axpy(dt / 2, k1, s))
-    k3 = fun(t + dt / 2, _axpy(dt / 2, k2, s))
-    k4 = fun(t + dt, _axpy(dt, k3, s))
-    incr = jax.tree.map(lambda a, b, c, d: (a + 2 * b + 2 * c + d) / 6, k1, k2, k3, k4)
-    return _axpy(dt, incr, s)
+# Classical RK4 as (c_i, b_i): stage i evaluates at t + c_i dt, s + c_i dt k_{i−1}; weights b_i.
+RK4_TABLEAU = ((0.0, 1 / 6), (0.5, 1 / 3), (0.5, 1 / 3), (1.0, 1 / 6))
+
+
+def rk4(fun, t, s, dt, has_aux: bool = False):
+    """One classical Runge–Kutta step of ṡ = fun(t, s).
+
+    The first stage is evaluated inline, the other three as one `lax.scan` over `RK4_TABLEAU`:
+    the compiled program holds two copies of `fun` instead of four (measured: faster to compile
+    and to run than either). With `has_aux`, fun returns (ṡ, aux) and rk4 returns (s_new, the aux
+    of the first stage, i.e. at (t, s)), which costs the later stages nothing.
+    """
+    f = fun if has_aux else (lambda t_, x: (fun(t_, x), None))
+
+    def stage(carry, cb):
+        incr, k = carry
+        k = f(t + cb[0] * dt, _axpy(cb[0] * dt, k, s))[0]
+        return (_axpy(cb[1], k, incr), k), None
+
+    k1, aux = f(t, s)
+    incr = jax.tree.map(lambda k: RK4_TABLEAU[0][1] * k, k1)
+    (incr, _), _ = jax.lax.scan(stage, (incr, k1), jnp.asarray(RK4_TABLEAU[1:]))
+    s_new = _axpy(dt, incr, s)
+    return (s_new, aux) if has_aux else s_new
 
 
 def _healthy(s: State, hold: Hold | None = None):
@@ -197,6 +213,13 @@ def _segment_length(n: int) -> int:
     return max(d for d in range(1, math.isqrt(n) + 1) if n % d == 0)
 
 
+CHECKPOINT_BUDGET = 2**22  # bytes per flight of block-start states kept for the reverse pass
+
+
+def _nbytes(tree) -> int:
+    return sum(x.size * x.dtype.itemsize for x in jax.tree.leaves(tree))
+
+
 def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_params=None):
     """Fly one flight, calling `acc, y = update(acc, sample)` at every logged sample.
 
@@ -205,8 +228,14 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
     A sample is a dict (t, X, U, U_applied, d, dhat, wind, X_measured, rotor_cmd) taken every
     `cfg.log_every` steps, t = 0 included; with discrete-time control U, d̂ and X_measured are those
     held over the step that starts at t (the sample at a control instant shows the new command).
-    Time is two nested `lax.scan`s (segments of blocks of steps), each body under
-    `jax.checkpoint`: reverse-mode memory grows like √T when `update` returns no y.
+    A sample's outputs are those of the first RK4 stage of the step that starts there, so logging
+    costs no extra vector-field evaluation (only the last sample, at t = T, has one of its own).
+    After a divergence the state is frozen and the outputs are those of the safe state the frozen
+    flight steps (the initial one).
+    Time is a `lax.scan` over logged blocks of steps, each block under `jax.checkpoint`: the
+    reverse pass keeps one state per block and recomputes the block. Where those states pass
+    `CHECKPOINT_BUDGET` per flight, blocks are grouped into checkpointed segments (memory ~√T).
+    Dryden noise is drawn once per sample and block (the stream of `wind.noise`, unchanged).
     Returns (acc, ys stacked over samples, diverged).
     """
     dt = cfg.dt
@@ -215,58 +244,77 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
     s0, hold0 = initial_state(cfg, params, gains, model), None
     if every:
         s0, hold0 = initial_hold(s0, key, cfg, params, gains, model)
+    L, ne = cfg.log_every, cfg.noise_every
+    n_draws = (ne - math.gcd(L, ne) + L - 1) // ne + 1  # noise samples one block can touch
 
-    def noise(k):
-        return wind.noise(key, k, cfg.noise_every) if cfg.dryden else jnp.zeros(3)
+    def block_noise(k0):
+        """(L, 3): the Dryden sample of each step k0 … k0 + L − 1."""
+        if not cfg.dryden:
+            return jnp.zeros((L, 3))
+        j0 = k0 // ne
+        draws = jax.vmap(lambda j: wind.noise(key, j * ne, ne))(j0 + jnp.arange(n_draws))
+        return draws[(k0 + jnp.arange(L)) // ne - j0]
 
-    def fields(t, s, hold, k):
+    def fields(t, s, hold, n, k):
         if every:
-            return held_field(t, s, hold, noise(k), k * dt, cfg, params, model)
-        return vector_field(t, s, noise(k), k * dt, cfg, params, gains, model)
+            return held_field(t, s, hold, n, k * dt, cfg, params, model)
+        return vector_field(t, s, n, k * dt, cfg, params, gains, model)
 
-    def advance(s, hold, k):
-        """One RK4 step from step k; with discrete control, the sample due at its end."""
+    def advance(s, hold, n, k):
+        """One RK4 step from step k, its outputs at (k dt, s); with discrete control, the sample
+        due at its end."""
         if not every:
-            return rk4(lambda t, x: fields(t, x, hold, k)[0], k * dt, s, dt), hold
-        plant = rk4(lambda t, x: fields(t, x, hold, k)[0], k * dt, s._replace(ctrl=()), dt)
+            s, out = rk4(lambda t, x: fields(t, x, hold, n, k), k * dt, s, dt, has_aux=True)
+            return s, hold, out
+        plant, out = rk4(lambda t, x: fields(t, x, hold, n, k), k * dt, s._replace(ctrl=()), dt,
+                         has_aux=True)
         j, due = (k + 1) // every, (k + 1) % every == 0  # k is not batched: a real branch
-        return jax.lax.cond(due, lambda a, h: control_sample(a, h, j, key, cfg, params, gains,
-                                                              model),
-                            lambda a, h: (a, h), plant._replace(ctrl=s.ctrl), hold)
+        s, hold = jax.lax.cond(due, lambda a, h: control_sample(a, h, j, key, cfg, params, gains,
+                                                                 model),
+                               lambda a, h: (a, h), plant._replace(ctrl=s.ctrl), hold)
+        return s, hold, out
 
-    def step(carry, _):
+    def step(carry, n):
         s, hold, k, alive = carry
         # a frozen flight steps a safe state: no NaN, even unused
         s_in, hold_in = _where(alive, (s, hold), (s0, hold0))
-        s_new, hold_new = advance(s_in, hold_in, k)
+        s_new, hold_new, out = advance(s_in, hold_in, n, k)
         ok = alive & _healthy(s_new, hold_new)
         s_new, hold_new = _where(ok, (s_new, hold_new), (s, hold))
-        return (s_new, hold_new, k + 1, ok), None
+        return (s_new, hold_new, k + 1, ok), out
 
-    def sample(s, hold, k):
-        _, out = fields(k * dt, s, hold, k)
-        return dict(t=k * dt, X=s.X, **out)
-
-    remat = jax.checkpoint if cfg.checkpoint else (lambda f: f)
-
-    @remat
     def block(carry, _):
         flight, acc = carry
-        flight, _ = jax.lax.scan(step, flight, None, length=cfg.log_every)
-        acc, y = update(acc, sample(*flight[:3]))
+        s, k = flight[0], flight[2]
+        flight, outs = jax.lax.scan(step, flight, block_noise(k))
+        acc, y = update(acc, dict(t=k * dt, X=s.X, **jax.tree.map(lambda o: o[0], outs)))
         return (flight, acc), y
 
-    @remat
-    def segment(carry, _):
-        return jax.lax.scan(block, carry, None, length=seg)
-
     n_blocks = cfg.n_log - 1
-    seg = _segment_length(n_blocks)
-    acc, y0 = update(acc0, sample(s0, hold0, jnp.asarray(0)))
     flight0 = (s0, hold0, jnp.asarray(0), jnp.asarray(True))
-    ((*_, alive), acc), ys = jax.lax.scan(segment, (flight0, acc), None, length=n_blocks // seg)
-    ys = jax.tree.map(lambda a, b: jnp.concatenate([a[None], b.reshape((-1,) + b.shape[2:])]),
-                      y0, ys)
+    if not cfg.checkpoint:
+        levels = 0
+    else:
+        levels = 1 if n_blocks * _nbytes((flight0, acc0)) <= CHECKPOINT_BUDGET else 2
+    if levels == 2:
+        seg = _segment_length(n_blocks)
+        inner = jax.checkpoint(block)
+
+        @jax.checkpoint
+        def segment(carry, _):
+            return jax.lax.scan(inner, carry, None, length=seg)
+
+        (flight, acc), ys = jax.lax.scan(segment, (flight0, acc0), None, length=n_blocks // seg)
+        ys = jax.tree.map(lambda y: y.reshape((-1,) + y.shape[2:]), ys)
+    else:
+        body = jax.checkpoint(block) if levels else block
+        (flight, acc), ys = jax.lax.scan(body, (flight0, acc0), None, length=n_blocks)
+    s, hold, k, alive = flight
+    s_in, hold_in = _where(alive, (s, hold), (s0, hold0))
+    n_last = wind.noise(key, k, ne) if cfg.dryden else jnp.zeros(3)
+    _, out = fields(k * dt, s_in, hold_in, n_last, k)
+    acc, y = update(acc, dict(t=k * dt, X=s.X, **out))
+    ys = jax.tree.map(lambda a, b: jnp.concatenate([a, b[None]]), ys, y)
     return acc, ys, ~alive
 
 

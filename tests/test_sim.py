@@ -169,7 +169,7 @@ def test_scenario2_matches_the_independent_reference_trajectory():
         got, want = getattr(traj, name), ref[name]
         assert got.shape == want.shape, name
         err = np.abs(got - want).max()
-        assert err < 1e-6, f"{name}: max |error| {err:.3e}"
+        assert err < 1e-12, f"{name}: max |error| {err:.3e}"  # float64 round-off (≈2e-13)
 
 
 def test_model_mismatch_enters_the_lumped_disturbance():
