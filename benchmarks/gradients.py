@@ -82,16 +82,19 @@ def best_time(exe, *args, repeat: int) -> float:
     return best
 
 
-def parse_size(text: str) -> tuple[float, int]:
-    """'10x64' → (10.0, 64): horizon [s] x seeds, both positive."""
-    try:
-        horizon, seeds = text.lower().split("x")
-        size = float(horizon), int(seeds)
-    except ValueError:
-        size = (0, 0)
-    if not (size[0] > 0 and size[1] > 0 and size[0] < float("inf")):
-        raise argparse.ArgumentTypeError(f"size must look like 10x64, got {text!r}")
-    return size
+def parse_sizes(flag: str, texts) -> list[tuple[float, int]]:
+    """['10x64', …] → [(10.0, 64), …]: horizon [s] x seeds, both positive; else ValueError."""
+    sizes = []
+    for text in texts:
+        try:
+            horizon, seeds = text.lower().split("x")
+            size = float(horizon), int(seeds)
+        except ValueError:
+            size = (0.0, 0)
+        if not (0 < size[0] < float("inf") and size[1] > 0):
+            raise ValueError(f"{flag} must be sizes like 10x64 (horizon s x seeds), got {text!r}")
+        sizes.append(size)
+    return sizes
 
 
 HEADER = (f"{'T [s]':>5} {'seeds':>5} {'program':<14} | {'lower':>6} {'compile':>7} {'warm':>6} | "
@@ -106,15 +109,16 @@ def line(horizon, seeds, name, p: Program, run=None, fwd=None) -> str:
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", type=parse_size, nargs="+", default=[(10, 64), (50, 64)],
+    ap.add_argument("--sizes", nargs="+", default=["10x64", "50x64"],
                     help="horizon x seeds to time (default 10x64 50x64)")
-    ap.add_argument("--memory", type=parse_size, nargs="*", default=[(50, 256)],
+    ap.add_argument("--memory", nargs="*", default=["50x256"],
                     help="horizon x seeds to compile for memory only (default 50x256)")
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
     check_flags(args, positive=("repeat",))
+    sizes, memory = parse_sizes("--sizes", args.sizes), parse_sizes("--memory", args.memory)
     cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
     jax.config.update("jax_compilation_cache_dir", cache.name)
     lines = []
@@ -129,7 +133,7 @@ def main(argv=None) -> None:
         "(cold cache), warm = both again from the persistent cache; run = best of "
         f"{args.repeat}; x fwd = run / forward run of the same size")
     say(HEADER)
-    for horizon, seeds in args.sizes:
+    for horizon, seeds in sizes:
         loss, gains = tracking_loss(horizon)
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         fwd = build(loss, gains, keys)
@@ -138,7 +142,7 @@ def main(argv=None) -> None:
         vg = build(jax.value_and_grad(loss), gains, keys)
         t_vg = best_time(vg.exe, gains, keys, repeat=args.repeat)
         say(line(horizon, seeds, "value_and_grad", vg, t_vg, t_fwd))
-    for horizon, seeds in args.memory:
+    for horizon, seeds in memory:
         loss, gains = tracking_loss(horizon)
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         say(line(horizon, seeds, "value_and_grad", build(jax.value_and_grad(loss), gains, keys))

@@ -63,8 +63,9 @@ CASES = [
     ("experiments.gradient_vs_cmaes", "--repeats 0 --out out", "--repeats"),
     ("experiments.gradient_vs_cmaes", "--ratio-reps 0 --out out", "--ratio-reps"),
     # benchmarks (they print; nothing may be written either)
-    ("benchmarks.gradients", "--horizons 5 -10", "--horizons"),
-    ("benchmarks.gradients", "--seeds 0", "--seeds"),
+    ("benchmarks.gradients", "--sizes 10x64 5x0", "--sizes must be sizes like 10x64"),
+    ("benchmarks.gradients", "--sizes 10", "--sizes"),
+    ("benchmarks.gradients", "--memory 5x-8", "--memory"),
     ("benchmarks.gradients", "--repeat 0", "--repeat"),
     ("benchmarks.sweep", "--flights 0", "--flights"),
     ("benchmarks.sweep", "--horizon nan", "--horizon"),
@@ -72,6 +73,7 @@ CASES = [
     ("benchmarks.throughput", "--horizon 0", "--horizon"),
     ("benchmarks.throughput", "--batches 1 0", "--batches"),
     ("benchmarks.throughput", "--repeats -1", "--repeats"),
+    ("benchmarks.throughput", "--numpy-horizon 0", "--numpy-horizon"),
 ]
 
 

@@ -124,7 +124,7 @@ def configure_jax() -> None:
     The cache lives in $DOBJAX_CACHE_DIR (default ~/.cache/dobjax/jax; set it empty to turn it
     off): a second run of the same command loads its programs instead of compiling them.
     Several CPU devices let `simulate_batch` and the sweep split their batch over the cores; a
-    device count the user chose (JAX_NUM_CPU_DEVICES, or XLA_FLAGS'
+    device count already chosen (jax_num_cpu_devices, JAX_NUM_CPU_DEVICES, or XLA_FLAGS'
     --xla_force_host_platform_device_count) is kept, and so is a JAX already started.
     """
     import jax
@@ -132,7 +132,7 @@ def configure_jax() -> None:
     folder = os.environ.get(CACHE_ENV, DEFAULT_CACHE)
     if folder:
         jax.config.update("jax_compilation_cache_dir", str(Path(folder).expanduser()))
-    chosen = ("JAX_NUM_CPU_DEVICES" in os.environ
+    chosen = (jax.config.jax_num_cpu_devices != -1  # set in code, or by JAX_NUM_CPU_DEVICES
               or "xla_force_host_platform_device_count" in os.environ.get("XLA_FLAGS", ""))
     if not chosen:
         with contextlib.suppress(RuntimeError):  # JAX already started: its devices stay
