@@ -20,7 +20,7 @@ def no_compile(monkeypatch):
         raise AssertionError("a flight was compiled before the inputs were validated")
 
     monkeypatch.setattr(sim, "_rollout", boom)
-    monkeypatch.setattr(sim, "_batched_jit", boom)
+    monkeypatch.setattr(sim, "_batched", boom)
 
 
 def assert_one_line_naming(excinfo, field):
