@@ -20,6 +20,7 @@ from tqdm import tqdm
 from dobjax import __version__, simulate
 from dobjax.params import validate
 from experiments import metrics, plotting
+from tuning import airframe
 from tuning.io import check_flags, prepare_folder, to_json, write_atomic
 
 LOG_EVERY = 1  # log every RK4 step: `sgn` chatters at the step rate, coarser logs alias it to DC
@@ -39,8 +40,10 @@ class Flight(NamedTuple):
     timings: dict  # wall_time_s (first call, JIT compile included), wall_time_cached_s
 
 
-def parse(description: str, out: str, argv=None, seed: bool = True) -> argparse.Namespace:
-    """The command line both scripts share, parsed and checked (one-line ValueError)."""
+def parse(description: str, out: str, argv=None, seed: bool = True,
+          extra=None) -> argparse.Namespace:
+    """The command line the scripts share, parsed and checked (one-line ValueError); `extra(ap)`
+    adds a script's own flags (it checks them)."""
     ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--out", default=out, help=f"output folder (default {out})")
     ap.add_argument("--gains", default="paper",
@@ -48,14 +51,23 @@ def parse(description: str, out: str, argv=None, seed: bool = True) -> argparse.
     if seed:
         ap.add_argument("--seed", type=int, default=0, help="turbulence seed (default 0)")
     ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s] (default 50)")
+    ap.add_argument("--airframe", metavar="FILE.yaml",
+                    help="another quadrotor's Params (tuning/airframe.py); default the paper's")
+    if extra is not None:
+        extra(ap)
     args = ap.parse_args(argv)
     check_flags(args, positive=("horizon",), non_negative=("seed",) if seed else ())
     return args
 
 
-def overrides(horizon: float) -> dict:
-    """Scenario keywords every experiment flight shares."""
-    return {"horizon": horizon, "log_every": LOG_EVERY}
+def overrides(horizon: float, airframe_file=None) -> dict:
+    """Scenario keywords every experiment flight shares: horizon, log stride, the airframe."""
+    return {"horizon": horizon, "log_every": LOG_EVERY} | airframe.overrides(airframe_file)
+
+
+def airframe_record(path) -> dict | None:
+    """What metrics.json records of the airframe flown (None: the paper's)."""
+    return None if path is None else airframe.provenance(path)
 
 
 def to_numpy(traj):

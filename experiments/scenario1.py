@@ -1,6 +1,7 @@
 """Test scenario 1 of the paper (§4, Figs 1–7): wind, gusts, Dryden turbulence, rotor failure.
 
     python -m experiments.scenario1 [--out DIR] [--gains FILE] [--seed N] [--horizon S]
+        [--airframe FILE]
 
 Flies the paper's controller with `sat` (Figs 1–5) and with `sgn` (Figs 6–7, `sat` overlaid in
 black for comparison) and writes the seven figures and `metrics.json` into `--out` (default
@@ -41,20 +42,22 @@ FIGURES = [
 ]
 
 
-def runs(gains_spec: str, horizon: float) -> list[ex.Run]:
+def runs(gains_spec: str, horizon: float, airframe=None) -> list[ex.Run]:
     """The two flights: the `sat` law of the paper's simulations and `sgn` as printed (eq 45)."""
     gains = resolve_gains(gains_spec, scenarios.scenario1()[2])._asdict()
-    return [ex.Run(disc, *scenarios.scenario1(disc=disc, **ex.overrides(horizon), **gains))
+    common = ex.overrides(horizon, airframe)
+    return [ex.Run(disc, *scenarios.scenario1(disc=disc, **common, **gains))
             for disc in ("sat", "sgn")]
 
 
 def main(argv=None) -> int:
     args = ex.parse(__doc__.splitlines()[0], "results/scenario1", argv)
     ex.use_float64()
-    todo = runs(args.gains, args.horizon)
+    todo = runs(args.gains, args.horizon, args.airframe)
     flights = ex.fly_all(todo, args.seed, "scenario 1", args.out)
     ex.publish(args.out, "scenario1", FIGURES, todo, flights, pl.scenario1_events(todo[0].params),
-               paper_figures="1-7", seed=args.seed, horizon_s=args.horizon, gains=args.gains)
+               paper_figures="1-7", seed=args.seed, horizon_s=args.horizon, gains=args.gains,
+               airframe=ex.airframe_record(args.airframe))
     return 0
 
 

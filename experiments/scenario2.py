@@ -1,6 +1,6 @@
 """Test scenario 2 of the paper (§4, Figs 8–10): rotor lag as unmodeled dynamics, no wind.
 
-    python -m experiments.scenario2 [--out DIR] [--gains FILE] [--horizon S]
+    python -m experiments.scenario2 [--out DIR] [--gains FILE] [--horizon S] [--airframe FILE]
 
 Flies the paper's controller ("BS with sat"), the baseline of ref. [32] ("BS without sat",
 L_d = 20 I) and the baseline at L_d = 4 I, which diverges: it is drawn up to its divergence (✕),
@@ -42,10 +42,10 @@ def figures(t_max: float, horizon: float) -> list[pl.Spec]:
     ]
 
 
-def runs(gains_spec: str, horizon: float) -> list[ex.Run]:
+def runs(gains_spec: str, horizon: float, airframe=None) -> list[ex.Run]:
     """The paper's controller (Table 4 or a gains file), the baseline [32], and it at L_d = 4 I."""
     gains = resolve_gains(gains_spec, scenarios.scenario2("paper")[2])._asdict()
-    common = ex.overrides(horizon)
+    common = ex.overrides(horizon, airframe)
     return [
         ex.Run("paper", *scenarios.scenario2("paper", **common, **gains)),
         ex.Run("baseline", *scenarios.scenario2("baseline", **common)),
@@ -56,11 +56,12 @@ def runs(gains_spec: str, horizon: float) -> list[ex.Run]:
 def main(argv=None) -> int:
     args = ex.parse(__doc__.splitlines()[0], "results/scenario2", argv, seed=False)
     ex.use_float64()
-    todo = runs(args.gains, args.horizon)
+    todo = runs(args.gains, args.horizon, args.airframe)
     flights = ex.fly_all(todo, 0, "scenario 2", args.out)
     t_max = min(ZOOM_S, args.horizon)
     ex.publish(args.out, "scenario2", figures(t_max, args.horizon), todo, flights, t_max=t_max,
-               paper_figures="8-10", horizon_s=args.horizon, gains=args.gains)
+               paper_figures="8-10", horizon_s=args.horizon, gains=args.gains,
+               airframe=ex.airframe_record(args.airframe))
     return 0
 
 

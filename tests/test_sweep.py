@@ -63,7 +63,8 @@ def test_outputs(runs):
     assert set(flight_metrics.METRICS) <= set(rows[0])
     assert {"m", "I_x", "Cd_z", "lam", "W6"} <= set(rows[0])
     summary = json.loads((runs["a"] / "summary.json").read_text())
-    assert summary["inactive"] == ["lag_pole"]  # no rotor lag in scenario 1
+    assert summary["inactive"] == ["lag_pole", "thrust_max", "noise_scale"]  # scenario 1: no lag,
+    # no motor saturation, no sensor noise
     paper = summary["gains"]["paper"]
     assert paper["flights"] == N and paper["diverged"] == 0
     rms = np.array([float(r["rms_pos_m"]) for r in rows if r["gains"] == "paper"])

@@ -34,7 +34,7 @@ def flight_inputs(spec, seed, i, nominal: Params):
     """(draws, plant, turbulence key) of flight i: the plant is `nominal` with the draws."""
     kp, kt = flight_keys(seed, i)
     draws = uncertainty.sample(spec, kp, nominal)
-    return draws, nominal._replace(**draws), kt
+    return draws, uncertainty.perturb(nominal, draws), kt
 
 
 def make_mesh(n_devices: int | None = None) -> Mesh:

@@ -40,7 +40,7 @@ import jax.numpy as jnp
 
 from dobjax.metrics import T_SKIP
 from dobjax.params import validate
-from tuning import sweep_io, uncertainty
+from tuning import airframe, sweep_io, uncertainty
 from tuning.io import check_flags, prepare_folder, to_json, write_atomic
 from tuning.montecarlo import chunk_size, make_mesh, run
 from tuning.stats import summarize
@@ -54,6 +54,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--gains", default="paper", help="'paper' or a gains YAML file")
     ap.add_argument("--compare", help="a second gains set ('paper' or YAML), same draws")
     ap.add_argument("--scenario", default="scenario1")
+    ap.add_argument("--airframe", metavar="FILE.yaml",
+                    help="another quadrotor's Params (tuning/airframe.py); default the paper's")
     ap.add_argument("--seeds", type=int, default=256, help="number of flights")
     ap.add_argument("--seed", type=int, default=0, help="base seed")
     ap.add_argument("--horizon", type=float, help="flight length [s] (scenario default: 50)")
@@ -127,6 +129,8 @@ def main(argv=None) -> int:
 
     overrides = {} if args.horizon is None else {"horizon": args.horizon}
     cfg, nominal, default_gains = scenarios.get(args.scenario, **overrides)
+    if args.airframe:
+        nominal = airframe.apply(nominal, args.airframe)
     settle = min(10.0, cfg.horizon / 2) if args.settle is None else args.settle
     if not 0 <= settle < cfg.horizon:
         raise ValueError(f"--settle must be in [0, horizon={cfg.horizon:g}), got {settle:g}")
@@ -145,7 +149,8 @@ def main(argv=None) -> int:
                 dt_s=cfg.dt, disc=cfg.disc, settle_s=settle, t_skip_s=T_SKIP, batch=args.batch,
                 dtype=str(jnp.zeros(()).dtype), gains_sources={k: s for k, s in zip(
                     gains_sets, [args.gains] + ([args.compare] if args.compare else []))},
-                uncertainty=uncertainty.spec_dict(spec), inactive=inactive)
+                uncertainty=uncertainty.spec_dict(spec), inactive=inactive,
+                airframe=airframe.provenance(args.airframe) if args.airframe else None)
     # Everything a flight depends on (and the chunking and device count, which fix its last bits).
     identity = dict(meta, config=dataclasses.asdict(cfg), nominal=nominal._asdict(),
                     gains_values={k: g._asdict() for k, g in gains_sets.items()},

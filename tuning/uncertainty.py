@@ -13,6 +13,14 @@ to keep the scenario's value. Relative spreads scale the scenario's nominal valu
 W6 ≥ 0; 0 ≤ λ ≤ 1), checked when the spec is read. Vector fields (I, Cd) draw every axis
 independently. Each flight draws parameter `p` from `fold_in(key, PARAMS.index(p))`, so adding or
 removing one parameter never changes another's draws.
+
+Field conditions (scenario 3): `thrust_max` (per-rotor limit, acts with `Config.actuator_limits`)
+and `noise_scale`, a factor on all four `Params.noise_std` channels at once (nominal 1, acts with
+`Config.sensor_noise`; `noise_scale: {uniform: [0.5, 2]}` flies sensors from twice as good to
+twice as noisy). Not drawable: the control rate and `control_delay` are `Config` fields, static
+integers of the compiled program (the delay is the length of the command queue, the rate the
+number of steps per sample), so they cannot differ between the flights of one vmapped batch;
+sweep them with one run per value, as `experiments/scenario3.py` does for the rate.
 """
 
 from __future__ import annotations
@@ -32,14 +40,17 @@ from tuning.io import read_yaml
 DEFAULT_SPEC = Path(__file__).with_name("default_uncertainty.yaml")  # the sweep's and tuner's
 
 # Sweepable fields, in the (fixed) order that names their random streams, and their domains.
-PARAMS = ("m", "I", "Cd", "lam", "t_fail", "W6", "lag_pole")
+PARAMS = ("m", "I", "Cd", "lam", "t_fail", "W6", "lag_pole", "thrust_max", "noise_scale")
 DOMAIN = {  # (lowest allowed, whether the bound itself is allowed)
     "m": (0.0, False), "I": (0.0, False), "Cd": (0.0, True), "lam": (0.0, True),
     "t_fail": (0.0, True), "W6": (0.0, True), "lag_pole": (0.0, False),
+    "thrust_max": (0.0, False), "noise_scale": (0.0, True),
 }
 UPPER = {"lam": 1.0}  # λ is an effectiveness: at most 1
 UNITS = {"m": "kg", "I": "kg m2", "Cd": "-", "lam": "-", "t_fail": "s", "W6": "m/s",
-         "lag_pole": "rad/s"}
+         "lag_pole": "rad/s", "thrust_max": "N", "noise_scale": "-"}
+FACTORS = {"noise_scale": "noise_std"}  # a draw that multiplies this Params field (nominal 1)
+STATIC = ("control_rate", "control_delay")  # Config fields: one run per value (module docstring)
 AXES = {"I": ("x", "y", "z"), "Cd": ("x", "y", "z")}
 KINDS = ("uniform", "normal")
 TRUNCATE = 3.0  # normal draws are truncated at ±3σ, so a spec's support is finite and checkable
@@ -84,6 +95,9 @@ def _number(x, where):
 def parse_dist(name: str, kind, value, where: str) -> Dist:
     """A `Dist` from a kind and either 'R%' or a pair of numbers; SpecError if malformed."""
     where = f"{where}: {name}"
+    if name in STATIC:
+        raise SpecError(f"{where}: a static Config field, the same for every flight of a batch "
+                        "(run one sweep per value)")
     if name not in PARAMS:
         raise SpecError(f"{where}: unknown parameter (sweepable: {', '.join(PARAMS)})")
     if kind not in KINDS:
@@ -108,8 +122,15 @@ def parse_dist(name: str, kind, value, where: str) -> Dist:
     return dist
 
 
+def _nominal(params: Params, name: str):
+    """The value a draw of `name` replaces: the Params field, or 1 for a factor (FACTORS)."""
+    if name in FACTORS:
+        return jnp.ones((), jnp.asarray(getattr(params, FACTORS[name])).dtype)
+    return jnp.asarray(getattr(params, name))
+
+
 def _check_domain(name: str, dist: Dist, where: str) -> None:
-    nominal = np.atleast_1d(np.asarray(getattr(Params(), name), dtype=float))
+    nominal = np.atleast_1d(np.asarray(_nominal(Params(), name), dtype=float))
     lo, hi = dist.support()
     if dist.relative:  # nominal values are positive for every sweepable field
         lo, hi = lo * nominal.min(), hi * nominal.max()
@@ -177,10 +198,12 @@ def active(entries: dict, cfg: Config) -> tuple[Spec, list[str]]:
     """(spec of the parameters that act in this scenario, names left out because they do not).
 
     λ and onset only act with `cfg.failure`, W6 with `cfg.dryden`, the lag pole with
-    `cfg.rotor_lag`, C_d with wind or turbulence.
+    `cfg.rotor_lag`, C_d with wind or turbulence, thrust_max with `cfg.actuator_limits`, the
+    noise scale with `cfg.sensor_noise`.
     """
     acts = {"lam": cfg.failure, "t_fail": cfg.failure, "W6": cfg.dryden,
-            "lag_pole": cfg.rotor_lag, "Cd": cfg.wind or cfg.dryden}
+            "lag_pole": cfg.rotor_lag, "Cd": cfg.wind or cfg.dryden,
+            "thrust_max": cfg.actuator_limits, "noise_scale": cfg.sensor_noise}
     keep = {p: d for p, d in entries.items() if acts.get(p, True)}
     return canonical(keep), [p for p in PARAMS if p in entries and p not in keep]
 
@@ -190,10 +213,11 @@ def spec_dict(spec: Spec) -> dict:
 
 
 def sample(spec: Spec, key, nominal: Params) -> dict:
-    """One flight's draws {name: value (shape of the field)}; traceable, vmap over keys."""
+    """One flight's draws {name: value (shape of the field)}; traceable, vmap over keys.
+    `perturb` turns them into the flight's Params."""
     out = {}
     for name, dist in spec:
-        base = jnp.asarray(getattr(nominal, name))
+        base = _nominal(nominal, name)
         k = jax.random.fold_in(key, PARAMS.index(name))
         if dist.kind == "uniform":
             x = dist.a + (dist.b - dist.a) * jax.random.uniform(k, base.shape, base.dtype)
@@ -202,6 +226,14 @@ def sample(spec: Spec, key, nominal: Params) -> dict:
             x = dist.a + dist.b * z
         out[name] = base * x if dist.relative else x
     return out
+
+
+def perturb(nominal: Params, draws: dict) -> Params:
+    """`nominal` with the draws of `sample` in place (a factor multiplies its field)."""
+    fields = {name: value for name, value in draws.items() if name not in FACTORS}
+    fields |= {FACTORS[name]: jnp.asarray(getattr(nominal, FACTORS[name])) * value
+               for name, value in draws.items() if name in FACTORS}
+    return nominal._replace(**fields)
 
 
 def columns(spec: Spec) -> list[tuple[str, str, int | None]]:
