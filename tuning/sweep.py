@@ -159,6 +159,10 @@ def main(argv=None) -> int:
     if writer:
         prepare_folder(out)
         sweep_io.start(out, identity, args.resume)
+    if jax.process_count() > 1:  # the others look for stored chunks once process 0 has opened --out
+        from jax.experimental import multihost_utils
+
+        multihost_utils.sync_global_devices("tuning.sweep: --out opened")
     store = sweep_io.ChunkStore(out, reuse=args.resume, write=writer)
 
     t0 = time.perf_counter()
