@@ -9,8 +9,10 @@ same flight as a float64 NumPy loop, one flight, timed in this run). simulate_ba
 a compiling call (best of `--repeats`, `block_until_ready`); its compile_s is the first call minus
 that, with no persistent cache. The batch is split over every local device; on CPU this benchmark
 starts one device per core (`tuning.io.configure_jax`; JAX_NUM_CPU_DEVICES overrides), and the
-"1 device" rows fly the same batch on the first device alone. The machine and its load average
-(other processes share the cores) are printed with the table.
+"1 device" rows fly the same batch on the first device alone. The "scenario 3" rows fly field
+conditions (rotor lag, motor saturation, sensor noise, 250 Hz control one sample late) at the same
+batches; their ratio to scenario 1's rows is printed. The machine and its load average (other
+processes share the cores) are printed with the table.
 """
 
 from __future__ import annotations
@@ -92,14 +94,15 @@ def row(name: str, batch: int, steps_per_s: float, base: float, compile_s=None, 
 
 
 def batch_row(name, cfg, params, gains, batch: int, base: float, repeats: int,
-              devices=None) -> str:
-    """Time simulate_batch over `batch` seeds of (cfg, params, gains); one table row."""
+              devices=None) -> tuple[str, float]:
+    """Time simulate_batch over `batch` seeds of (cfg, params, gains): (table row, seed-steps/s)."""
     from dobjax import simulate_batch
 
     keys = jax.random.split(jax.random.PRNGKey(0), batch)
     first, wall = timed(lambda: simulate_batch(cfg, params, gains, keys, devices=devices),
                         repeats)
-    return row(name, batch, batch * cfg.n_steps / wall, base, first - wall, wall)
+    rate = batch * cfg.n_steps / wall
+    return row(name, batch, rate, base, first - wall, wall), rate
 
 
 def main(argv=None) -> int:
@@ -137,12 +140,19 @@ def main(argv=None) -> int:
     say(HEADER)
     say(row(f"numpy loop, float64 ({args.numpy_horizon:g} s)", 1, base, base))
     n_dev = jax.local_device_count()
-    for batch in args.batches:
-        say(batch_row(f"simulate_batch, {n_dev} device(s)", cfg, params, gains, batch, base,
-                      args.repeats))
+    rates = {}
+    for name, (c, p, g) in (("simulate_batch", (cfg, params, gains)),
+                            ("scenario 3", scenarios.scenario3(horizon=args.horizon))):
+        for batch in args.batches:
+            line, rates[name, batch] = batch_row(f"{name}, {n_dev} device(s)", c, p, g, batch,
+                                                 base, args.repeats)
+            say(line)
+    say("scenario 3 / scenario 1, seed-steps/s: " + ", ".join(
+        f"batch {b}: {rates['scenario 3', b] / rates['simulate_batch', b]:.2f}"
+        for b in args.batches))
     if n_dev > 1:
         say(batch_row("simulate_batch, 1 device", cfg, params, gains, max(args.batches), base,
-                      args.repeats, devices=jax.local_devices()[:1]))
+                      args.repeats, devices=jax.local_devices()[:1])[0])
     say(f"after: {load()}")
     if args.out:
         write_atomic(args.out, "\n".join(lines) + "\n")
