@@ -1,4 +1,4 @@
-"""The README's headline: robust tuning over scenarios 1, 2 and 3, gated, with figures.
+"""The README's headline: robust tuning over scenarios 1 and 2, gated, with figures.
 
     python -m experiments.tune_robust [--out DIR] [--plots-only] [TUNER FLAGS ...]
 
@@ -30,7 +30,7 @@ from tuning import optimize, training, uncertainty
 from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
-HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
+HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2",
             "--seeds", "8", "--horizon", "25", "--steps", "20", "--validate", "512"]
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 

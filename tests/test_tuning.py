@@ -1,32 +1,51 @@
 """Tuning: gradients vs finite differences, no NaN in the tuning box, resume, the cost parts."""
 
+import dataclasses
+import json
+import math
+from pathlib import Path
+
 import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
+import yaml
 
-from dobjax import scenarios
+from dobjax import metrics, scenarios
+from dobjax.params import paper_gains
 from dobjax.sim import Trajectory
-from tuning import constraints, cost, optimize
+from tuning import constraints, cost, gate, montecarlo, optimize, training, uncertainty
 from tuning.gains_io import load_gains
 
-HORIZON = 1.5  # longer than constraints.T_SKIP, so the bound-condition path is exercised
+HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
+SETTLE = 0.5  # late window and failure onset (drawn in [0.5, 1.2] s) inside the flight
+SPEC = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC),
+                          scenarios.scenario1()[0])[0]
+
+
+def make_problem(name="scenario1", seeds=2, **overrides):
+    """A robust training problem of `seeds` drawn plants, as `python -m tuning.optimize` builds."""
+    cfg, nominal, spec, settle = training.scenario_spec(
+        name, dict(uncertainty.load_spec(uncertainty.DEFAULT_SPEC)), HORIZON, 1e-3, SETTLE,
+        overrides)
+    cc = cost.CostConfig()
+    prob = training.problem(cfg, cc, nominal, spec, settle, 0, seeds, paper_gains())
+    return cfg, cc, prob
 
 
 @pytest.fixture(scope="module")
 def problem():
-    """Exactly what `python -m tuning.optimize --horizon 1.5 --seeds 2 --tune-filters` builds, so
-    the resume test below reuses the compiled gradient."""
-    cfg, params, gains = scenarios.get("scenario1", horizon=HORIZON, dt=1e-3, disc="tanh")
-    cc = cost.CostConfig()
-    keys = optimize.seed_keys(0, 0, 2)
+    """Exactly what `python -m tuning.optimize --horizon 1.5 --settle 0.5 --seeds 2
+    --tune-filters` builds, so the resume test below reuses the compiled gradient."""
+    cfg, cc, prob = make_problem()
+    gains = paper_gains()
     theta = optimize.to_theta(gains, tune_filters=True)
-    return cfg, cc, params, gains, keys, theta
+    return (cfg,), cc, (prob,), gains, theta
 
 
 def _fd_gradient(problem, h=1e-5):
-    cfg, cc, params, gains, keys, theta = problem
-    f = jax.jit(lambda th: cost.loss(cfg, cc, params, optimize.to_gains(th, gains), keys)[0])
+    cfgs, cc, probs, gains, theta = problem
+    f = jax.jit(lambda th: cost.loss(cfgs, cc, probs, optimize.to_gains(th, gains))[0])
     fd = {}
     for name, v in theta.items():
         g = np.zeros(v.shape)
@@ -51,8 +70,8 @@ def _rel_err(a, b):
 
 @pytest.mark.parametrize("mode", ["reverse", "forward"])
 def test_gradient_matches_central_differences(problem, fd_grad, mode):
-    cfg, cc, params, gains, keys, theta = problem
-    (val, aux), grad = optimize.make_value_and_grad(cfg, cc, params, gains, mode)(theta, keys)
+    cfgs, cc, probs, gains, theta = problem
+    (val, aux), grad = optimize.make_value_and_grad(cfgs, cc, gains, mode)(theta, probs)
     assert np.isfinite(float(val))
     assert _rel_err(grad, fd_grad) < 1e-5
     # every decision variable matters and each component agrees, not just the norm
@@ -64,7 +83,7 @@ def test_gradient_matches_central_differences(problem, fd_grad, mode):
 def test_no_nan_gradient_in_tuning_box(problem):
     """100 random gain draws, log-uniform within ×/÷ 3 of the paper's (ε in [0.1, 1], L_d in
     [1, 40]): the reverse-mode gradient is finite for each."""
-    cfg, cc, params, gains, keys, theta = problem
+    cfgs, cc, probs, gains, theta = problem
     rng = np.random.default_rng(0)
     n = 100
     draws = {name: np.asarray(v) + rng.uniform(-np.log(3), np.log(3), (n,) + v.shape)
@@ -72,7 +91,10 @@ def test_no_nan_gradient_in_tuning_box(problem):
     draws["Ld"] = jnp.asarray(rng.uniform(np.log(1.0), np.log(40.0), (n, 6)))
     draws["eps"] = jnp.asarray(rng.uniform(np.log(0.1), np.log(1.0), n))
     grad_of = jax.value_and_grad(optimize._loss, has_aux=True)
-    all_draws = jax.jit(jax.vmap(lambda th: grad_of(th, keys[:1], cfg, cc, params, gains)))
+    first = probs[0]
+    one = (first._replace(plants=jax.tree.map(lambda x: x[:1], first.plants),
+                          keys=first.keys[:1]),)  # the first flight only
+    all_draws = jax.jit(jax.vmap(lambda th: grad_of(th, one, cfgs, cc, gains)))
     (val, aux), grad = all_draws(draws)
     assert np.all(np.isfinite(val))
     for name, g in grad.items():
@@ -81,13 +103,17 @@ def test_no_nan_gradient_in_tuning_box(problem):
 
 
 def _argv(out, steps, *extra):
-    return ["--horizon", str(HORIZON), "--seeds", "2", "--holdout", "2", "--steps", str(steps),
-            "--tune-filters", "--checkpoint-every", "2", "--out", str(out), "--no-progress",
-            *extra]
+    return ["--horizon", str(HORIZON), "--settle", str(SETTLE), "--seeds", "2", "--validate", "4",
+            "--steps", str(steps), "--tune-filters", "--checkpoint-every", "2", "--out", str(out),
+            "--no-progress", "--history", str(out) + ".history.json", *extra]
+
+
+def _history(out):
+    return json.loads(Path(str(out) + ".history.json").read_text())
 
 
 def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch, problem):
-    straight = optimize.main(_argv(tmp_path / "a.yaml", 4))
+    assert optimize.main(_argv(tmp_path / "a.yaml", 4)) == 0
 
     real_save = optimize.save_checkpoint
 
@@ -100,13 +126,14 @@ def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch, probl
         optimize.main(_argv(tmp_path / "b.yaml", 4))
     assert not (tmp_path / "b.yaml").exists()
     monkeypatch.setattr(optimize, "save_checkpoint", real_save)
-    resumed = optimize.main(_argv(tmp_path / "b.yaml", 4, "--resume"))
+    assert optimize.main(_argv(tmp_path / "b.yaml", 4, "--resume")) == 0
 
     a, b = load_gains(tmp_path / "a.yaml"), load_gains(tmp_path / "b.yaml")
     for name in a._fields:
         np.testing.assert_array_equal(np.asarray(getattr(a, name)), np.asarray(getattr(b, name)))
-    assert [h["loss"] for h in straight["history"]] == [h["loss"] for h in resumed["history"]]
-    assert not np.array_equal(a.k, scenarios.scenario1()[2].k)  # it did move
+    assert [h["loss"] for h in _history(tmp_path / "a.yaml")] == \
+        [h["loss"] for h in _history(tmp_path / "b.yaml")]
+    assert not np.array_equal(a.k, paper_gains().k)  # it did move
 
 
 def test_resume_refuses_a_different_run(tmp_path, problem):
@@ -115,17 +142,134 @@ def test_resume_refuses_a_different_run(tmp_path, problem):
         optimize.main(_argv(tmp_path / "a.yaml", 4, "--resume", "--lr", "0.5"))
 
 
+def test_gate_rejects_gains_that_fail_it(tmp_path, problem, capsys):
+    """A tilt limit below what any gains fly (1°): the gate fails, --out is not written, the
+    gains go to OUT.rejected.yaml with the failed check in their provenance, exit status 1."""
+    out = tmp_path / "g.yaml"
+    assert optimize.main(_argv(out, 1, "--max-tilt", "1")) == 1
+    assert not out.exists()
+    rejected = tmp_path / "g.rejected.yaml"
+    prov = yaml.safe_load(rejected.read_text())["provenance"]
+    assert prov["gate_passed"] is False
+    assert prov["gate"]["scenario1: tilt"]["passed"] is False
+    assert "validation gate failed: scenario1: tilt" in capsys.readouterr().err
+
+
+def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, problem, capsys):
+    """A learning rate of 50 on log-gains throws every step far out: nothing beats the start,
+    so nothing is written and the exit status is 1."""
+    out = tmp_path / "n.yaml"
+    assert optimize.main(_argv(out, 3, "--lr", "50", "--clip", "1000")) == 1
+    assert not out.exists() and not (tmp_path / "n.rejected.yaml").exists()
+    assert "every step was rejected" in capsys.readouterr().err
+
+
+def test_gate_checks_divergence_against_the_paper():
+    """One more divergence than the paper's fails; as many passes (hand-made figures)."""
+    def figs(diverged):
+        return dict(flights=100, diverged=diverged, divergence_ci95=[0, 1],
+                    rms_late_mm=dict(mean=1, p50=1, p95=1, p99=1), tilt_deg=dict(p95=5, max=6),
+                    chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
+                    bounds_hold=1.0)
+
+    for tuned, ok in ((2, True), (3, False)):
+        report = {"sat": {"paper": figs(2), "tuned": figs(tuned)}}
+        got = dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))
+        assert got["divergence"] is ok and got["tilt"] and got["chattering"] and got["bounds"]
+    report = {"sat": {"paper": figs(0), "tuned": figs(0) | dict(chatter=[1.0, 2.5, 1.0])}}
+    assert not dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))[
+        "chattering"]
+
+
+def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_validation(tmp_path):
+    """Training flights are sweep flights 2^30 + i, validation flights are sweep flights 0…N−1:
+    no turbulence key in common; and `python -m tuning.sweep` with the tuner's spec flies the
+    validation flights with exactly the tuner's draws and the tuner's per-flight metrics."""
+    cfg, nominal, spec, settle = training.scenario_spec(
+        "scenario1", dict(uncertainty.load_spec(uncertainty.DEFAULT_SPEC)), 2.0, 1e-3, 1.0)
+    n = 4
+    _, k_train = training.draw_flights(spec, 0, training.TRAIN_OFFSET, 64, nominal)
+    plants, k_val = training.draw_flights(spec, 0, 0, n, nominal)
+    raw = lambda k: {tuple(np.asarray(jax.random.key_data(x)).ravel()) for x in k}  # noqa: E731
+    assert not raw(k_train) & raw(k_val) and len(raw(k_train)) == 64
+
+    gains = paper_gains()
+    sweep_cfg = dataclasses.replace(cfg, disc="sat")
+    res = montecarlo.run(sweep_cfg, nominal, {"paper": gains}, spec, n, seed=0, settle=settle)
+    for name in ("m", "lam", "t_fail"):
+        np.testing.assert_array_equal(res.draws[name], np.asarray(getattr(plants, name)))
+    stats, div = jax.vmap(lambda p, k: metrics.flight_stats(sweep_cfg, nominal, p, gains, k,
+                                                            settle))(plants, k_val)
+    mine = metrics.exact(stats, gains, cfg.dt * cfg.log_every)
+    np.testing.assert_allclose(res.metrics["paper"]["rms_pos_m"], mine["rms_pos_m"], rtol=1e-12)
+    np.testing.assert_allclose(res.metrics["paper"]["max_tilt_deg"], mine["max_tilt_deg"],
+                               rtol=1e-12)
+    assert not np.any(div)
+
+
 def test_cvar_is_mean_of_worst_fraction():
     J = jnp.array([1.0, 4.0, 2.0, 3.0, 0.5, 0.25, 8.0, 0.0])
     assert float(cost.aggregate(cost.CostConfig(objective="cvar", alpha=0.25), J)) == 6.0
     assert float(cost.aggregate(cost.CostConfig(objective="mean"), J)) == pytest.approx(18.75 / 8)
+    both = cost.aggregate(cost.CostConfig(objective="mean+cvar", alpha=0.25), J)
+    assert float(both) == pytest.approx(0.5 * (6.0 + 18.75 / 8))
 
 
-def test_flight_cost_caps_smoothly_and_counts_divergence():
-    cc = cost.CostConfig(cap=10.0)
-    stats = cost._stats0(jnp.float64)._replace(n=jnp.array(4.0), sse_pos=jnp.array(4.0 * 50.0))
-    assert float(cost.flight_cost(cc, stats, jnp.array(False))) == pytest.approx(10 * np.tanh(5))
-    assert float(cost.flight_cost(cc, stats, jnp.array(True))) == 10.0
+def test_raw_cost_is_the_late_mean_square_error():
+    """n_late = 4 samples of ‖e‖² summing to 8 m² and e_ψ² summing to 2 rad²: J = 2 + w_ψ·0.5."""
+    stats = metrics.init(jnp.float64)._replace(
+        n=jnp.array(10.0), n_late=jnp.array(4.0), sq_late=jnp.array([8.0, 5.0, 3.0, 2.0]))
+    assert float(cost.raw_cost(cost.CostConfig(w_psi=3.0), stats)) == pytest.approx(2 + 1.5)
+
+
+def _samples(n=50, seed=0):
+    """Hand-made samples: tilt, rotor commands and DOB errors known in advance."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * 0.1
+    X = np.zeros((n, 12))
+    X[:, 4] = 0.3 * np.sin(t)  # roll
+    X[:, 5] = rng.uniform(-0.2, 0.2, n)  # pitch
+    X[:, 9] = np.pi + 0.1  # heading just past π: the error must wrap
+    U = rng.normal(0, 0.1, (n, 4))
+    rotor = rng.uniform(-1.0, 13.0, (n, 4))
+    return [dict(t=jnp.asarray(t[i]), X=jnp.asarray(X[i]), U=jnp.asarray(U[i]),
+                 d=jnp.asarray(rng.normal(0, 0.1, 6)), dhat=jnp.zeros(6),
+                 rotor_cmd=jnp.asarray(rotor[i])) for i in range(n)], X, U, rotor
+
+
+def _reduce(smps, sm, settle=1.0, gains=None):
+    p = scenarios.scenario1()[1]._replace(thrust_max=11.0)
+    update = metrics.make_update(p, p, gains or paper_gains(), sm, settle, 0.1)
+    acc = metrics.init(jnp.float64)
+    for smp in smps:
+        acc, _ = update(acc, smp)
+    return acc
+
+
+@pytest.mark.parametrize("scale", [1.0, 1e-2, 1e-4])
+def test_smooth_constraint_figures_tend_to_the_exact_ones(scale):
+    """Smooth max tilt ≥ exact, within τ log N, → exact as τ → 0; smooth saturated fraction →
+    the counted fraction as the sigmoid width → 0; both exact ones computed here by hand."""
+    smps, X, U, rotor = _samples()
+    sm = metrics.Smoothing(tilt_tau=0.01 * scale, sat_width=0.5 * scale)
+    acc = _reduce(smps, sm)
+    tilt = np.abs(X[:, 4:6]).max()
+    got = float(metrics.smooth_tilt(acc, sm))
+    assert tilt <= got <= tilt + sm.tilt_tau * np.log(len(smps)) + 1e-12
+    assert float(acc.tilt) == tilt
+    sat = np.mean(np.any((rotor > 11.0) | (rotor < 0.0), axis=1))
+    assert float(acc.n_sat / acc.n) == sat
+    smooth_sat = float(metrics.smooth_saturation(acc))
+    tol = {1.0: 0.2, 1e-2: 0.02, 1e-4: 1e-3}[scale]
+    assert abs(smooth_sat - sat) < tol
+    # the chattering figure: total variation of U2..U4 per second, by hand
+    ex = metrics.exact(acc, paper_gains(), 0.1)
+    tv = np.abs(np.diff(U[:, 1:], axis=0)).sum(axis=0) / (0.1 * (len(smps) - 1))
+    np.testing.assert_allclose([ex["chatter_U2"], ex["chatter_U3"], ex["chatter_U4"]], tv,
+                               rtol=1e-12)
+    # the heading error wraps: desired 30°, actual π + 0.1 → 30° − 180° − 5.7°
+    want = math.degrees(abs(math.remainder(math.radians(30) - np.pi - 0.1, 2 * np.pi)))
+    assert float(ex["rms_psi_deg"]) == pytest.approx(want, rel=1e-9)
 
 
 def _hand_traj():
@@ -147,37 +291,38 @@ def test_bound_margins_by_hand():
     expect = gains.l - np.array([1.8 / m, max(0.01 / Ix, 0.02 / Iy), max(1.0 / m, 0.05 / Iz)])
     got = constraints.bound_margins(_hand_traj(), gains, params)
     np.testing.assert_allclose(got, expect, rtol=1e-12)
-    rel = 1e-3
-    smooth = _online_smooth_margins(_hand_traj(), gains, params, rel)
-    assert np.all(smooth <= got) and np.all(got - smooth < rel * gains.l * np.log(12) + 1e-9)
+    for rel in (1e-3, 1e-6):
+        smooth = _online_smooth_margins(_hand_traj(), gains, params, rel)
+        assert np.all(smooth <= got) and np.all(got - smooth < rel * gains.l * np.log(12) + 1e-9)
 
 
 def _online_smooth_margins(traj, gains, params, rel):
-    """The tuner's log-sum-exp margins: each sample through `cost._update`, flights combined."""
-    cc = cost.CostConfig(rel_temperature=rel)
-    tau = cost._temperature(cc, gains)
-    update = cost._update(cc, params, tau)
+    """The tuner's log-sum-exp margins: each sample through `metrics.make_update`, flights
+    combined by `metrics.smooth_bounds`."""
+    sm = metrics.Smoothing(bound_rel=rel)
+    update = metrics.make_update(params, params, gains, sm, 0.0, 1.0)
     X = jnp.zeros(12)
     flights = []
     for f in range(traj.d.shape[0]):
-        acc = cost._stats0(jnp.float64)
+        acc = metrics.init(jnp.float64)
         for i in range(traj.d.shape[1]):
             smp = dict(t=traj.t[f, i], X=X, U=jnp.zeros(4), d=traj.d[f, i], dhat=traj.dhat[f, i])
             acc, _ = update(acc, smp)
         flights.append(acc)
     stats = jax.tree.map(lambda *leaves: jnp.stack(leaves), *flights)
-    return np.asarray(gains.l - cost.smooth_dob_bounds(stats, tau))
+    return np.asarray(gains.l - metrics.smooth_bounds(stats, gains, sm))
 
 
 def test_diverging_flights_are_counted_not_nan():
     """The baseline at L_d = 4 diverges in scenario 2 (paper §4): the loss stays finite (l = 0
     there: no bound-condition penalty, and no 0/0 in its log-sum-exp)."""
-    cfg, params, gains = scenarios.scenario2("baseline", Ld=[4.0] * 6, horizon=4.0, disc="tanh")
+    cfg, nominal, _ = scenarios.scenario2("baseline", Ld=[4.0] * 6, horizon=4.0, disc="tanh")
+    gains = scenarios.baseline_gains()._replace(Ld=np.full(6, 4.0))
     cc = cost.CostConfig()
-    keys = optimize.seed_keys(0, 0, 2)
-    val, aux = jax.jit(cost.loss, static_argnums=(0, 1))(cfg, cc, params, gains, keys)
+    prob = training.problem(cfg, cc, nominal, (), 0.0, 0, 2, gains)  # every reference flight
+    val, aux = jax.jit(cost.loss, static_argnums=(0, 1))((cfg,), cc, (prob,), gains)
     assert np.isfinite(float(val)) and int(aux["n_diverged"]) == 2
-    assert float(aux["objective"]) == cc.cap and float(aux["penalty"]) == 0.0
+    assert float(aux["objective"]) == cc.cap and float(aux["pen_bound"]) == 0.0
 
 
 def _fake_vg(losses):
