@@ -65,7 +65,7 @@ class Smoothing:
 
     tilt_tau: float = 0.004  # log-sum-exp temperature of the max tilt [rad] (0.23°)
     bound_rel: float = 0.002  # log-sum-exp temperature of ‖h_j e_j‖, relative to l_j
-    sat_width: float = 0.05  # width w of the sigmoid saturation indicator [N]
+    sat_width: float = 0.5  # width w of the sigmoid saturation indicator [N] (≈ 1/10 of hover)
 
 
 class Lse(NamedTuple):

@@ -19,7 +19,9 @@ over the flights that did not diverge — a diverged flight is priced by the cap
   every training flight of the problem;
 - max tilt ≤ max_tilt on every flight (log-sum-exp over time);
 - chattering: the flights' mean total variation per second of U2…U4 ≤ max_chatter × the paper's;
-- with motor limits on, the fraction of time a rotor is saturated ≤ max_saturation on every flight.
+- with motor limits on, the flights' mean fraction of time a rotor is saturated ≤ the paper's on
+  the same flights + max_saturation (with thrust-to-weight 2 a 50 % rotor loss pins the front rotor
+  near its limit whatever the gains: only the saturation the gains add is theirs to answer for).
 The loss is the mean over problems of objective + penalties.
 """
 
@@ -53,7 +55,7 @@ class CostConfig:
     w_tilt: float = 10.0
     max_chatter: float = 2.0  # limit of the mean chattering, × the paper gains' on the same flights
     w_chatter: float = 10.0
-    max_saturation: float = 0.02  # limit of every flight's fraction of time a rotor saturates
+    max_saturation: float = 0.02  # limit of the saturated time, above the paper gains' (fraction)
     w_saturation: float = 10.0
     smoothing: metrics.Smoothing = metrics.Smoothing()
 
@@ -63,6 +65,7 @@ class Reference(NamedTuple):
 
     J: jnp.ndarray  # () mean raw J over the healthy flights
     chatter: jnp.ndarray  # (3,) mean total variation per second of U2, U3, U4 [N m/s]
+    saturation: jnp.ndarray  # () mean fraction of time a rotor command is saturated
 
 
 class Problem(NamedTuple):
@@ -122,7 +125,8 @@ def reference(cfg: Config, cc: CostConfig, model: Params, plants: Params, paper:
     n_ok = jnp.sum(ok)
     J = jnp.sum(jnp.where(ok, raw_cost(cc, stats), 0.0)) / jnp.maximum(n_ok, 1)
     ch = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / jnp.maximum(n_ok, 1)
-    return Reference(jnp.where(n_ok > 0, J, 1.0), jnp.maximum(ch, 1e-9))
+    sat = jnp.sum(jnp.where(ok, stats.n_sat / stats.n, 0.0)) / jnp.maximum(n_ok, 1)
+    return Reference(jnp.where(n_ok > 0, J, 1.0), jnp.maximum(ch, 1e-9), sat)
 
 
 def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
@@ -147,8 +151,8 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
                else cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2)),
         tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
         chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.max_chatter * prob.ref.chatter)),
-        saturation=(cc.w_saturation * healthy_mean(hinge(metrics.smooth_saturation(stats),
-                                                         cc.max_saturation))
+        saturation=(cc.w_saturation * hinge(healthy_mean(metrics.smooth_saturation(stats)),
+                                            prob.ref.saturation + cc.max_saturation)
                     if getattr(cfg, "actuator_limits", False) else 0.0),
     )
     penalty = sum(pen.values())

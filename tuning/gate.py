@@ -9,7 +9,7 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
 - tilt: every healthy flight's max |φ|, |θ| ≤ max_tilt;
 - chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
   paper's on the same flights;
-- saturation (with motor limits): every healthy flight's saturated fraction ≤ max_saturation;
+- saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation;
 - bound conditions (49, 65, 80): hold on every healthy flight.
 Tracking (late RMS p50/p95/p99) is reported beside them, not gated: the gate is about safety.
 """
@@ -77,8 +77,10 @@ def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation
                 "U2..U4 " + ", ".join(f"{r:.2f}x" for r in ratio) + f" the paper's, "
                 f"limit {max_chatter:g}x"))
     if motor_limits:
-        out.append(("saturation", t["sat_frac"]["max"] <= max_saturation,
-                    f"max {t['sat_frac']['max']:.4f}, limit {max_saturation:g}"))
+        limit = p["sat_frac"]["mean"] + max_saturation
+        out.append(("saturation", t["sat_frac"]["mean"] <= limit,
+                    f"mean {t['sat_frac']['mean']:.4f} vs paper {p['sat_frac']['mean']:.4f} "
+                    f"+ {max_saturation:g}"))
     out.append(("bounds", t["bounds_hold"] == 1.0,
                 f"hold on {100 * t['bounds_hold']:.2f} % of flights"))
     return out
