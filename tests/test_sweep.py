@@ -123,8 +123,8 @@ def test_two_processes_under_jax_distributed(runs, tmp_path):
     with socket.socket() as sock:
         sock.bind(("localhost", 0))
         port = sock.getsockname()[1]
-    env = dict(os.environ, JAX_COORDINATOR_ADDRESS=f"localhost:{port}")
-    env.pop("XLA_FLAGS", None)
+    env = dict(os.environ, JAX_COORDINATOR_ADDRESS=f"localhost:{port}", JAX_NUM_CPU_DEVICES="1")
+    env.pop("XLA_FLAGS", None)  # one device per process (`tuning.io.configure_jax` keeps it)
     procs = [subprocess.Popen([sys.executable, "-m", "tuning.sweep", *ARGS, "--compare",
                                str(second), "--chunk", "8", "--out", str(tmp_path / "mh"),
                                "--distributed", "--num-processes", "2", "--process-id", str(i)],
