@@ -106,13 +106,18 @@ def test_lbfgs_reuses_the_line_search_gradient():
 
 
 def test_lm_refused_step_raises_the_damping_and_reuses_the_jacobian():
-    method = curvature.lm(Rosenbrock(), None, None, mu0=1e-3)
-    theta = {"x": jnp.array([-1.2, 1.0])}
-    s1 = method.init(theta)
-    d1, s1 = method.update({}, s1, theta)
-    d2, s2 = method.update({}, s1, theta)  # the safeguard sent θ back: same point again
+    """Called again at the same θ (the safeguard refused the step), LM keeps J, multiplies μ by
+    ν and returns the Marquardt step (AᵀA + μ diag AᵀA) δ = −Aᵀ(A θ − b) for that μ."""
+    method = curvature.lm(Quadratic(), None, None, mu0=0.5)
+    theta = {"x": jnp.array([0.3, -0.2, 0.1])}
+    _, s1 = method.update({}, method.init(theta), theta)
+    d2, s2 = method.update({}, s1, theta)
     assert int(s2.n_jac) == int(s1.n_jac) == 1  # no new Jacobian
-    assert float(jnp.linalg.norm(d2["x"])) < float(jnp.linalg.norm(d1["x"]))
+    mu2 = float(s1.mu) * float(s1.nu)
+    AtA = A.T @ A
+    r = A @ np.asarray(theta["x"]) - B
+    want = np.linalg.solve(AtA + mu2 * np.diag(np.diag(AtA)), -A.T @ r)
+    np.testing.assert_allclose(d2["x"], want, rtol=1e-10)
 
 
 # ----------------------------------------------------------------------------- a short flight
@@ -135,7 +140,7 @@ def test_residuals_square_to_the_tuning_loss(flight):
     val, aux = jax.jit(obj.loss)(theta, problems, base)
     assert float(aux["pen_tilt"]) > 0
     assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
-    r, J, _ = jax.jit(curvature.jacobian, static_argnums=0)(obj, theta, problems, base)
+    r, J, _ = curvature.jacobian_jit(obj, theta, problems, base)
     x, unravel = jax.flatten_util.ravel_pytree(theta)
     h = 1e-5
     for i in (0, 3, 7, 15):  # k1, k4, l2 (log), ε

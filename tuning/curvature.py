@@ -42,6 +42,7 @@ from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 import optax
 from jax.flatten_util import ravel_pytree
 
@@ -77,11 +78,6 @@ class Method(NamedTuple):
     update: Callable
 
 
-def _same(a, b):
-    return jnp.all(jnp.stack([jnp.all(x == y) for x, y in zip(jax.tree.leaves(a),
-                                                              jax.tree.leaves(b))]))
-
-
 def _finite(tree):
     return jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves(tree)]))
 
@@ -106,36 +102,54 @@ def _lbfgs(memory: int, max_ls: int):
                            max_ls, initial_guess_strategy="one"))  # try the full step first
 
 
-@functools.partial(jax.jit, static_argnums=(3, 4, 5))
-def _lbfgs_update(state: LbfgsState, theta, problems, obj: Objective, memory: int, max_ls: int,
-                  base):
+@functools.partial(jax.jit, static_argnums=(6, 7, 8))
+def _lbfgs_step(state: LbfgsState, theta, value_at, grad_at, fresh, problems, obj: Objective,
+                memory: int, max_ls: int, base):
     opt = _lbfgs(memory, max_ls)
 
     def value_fn(th):
         return obj.loss(th, problems, base)[0]
 
-    value, grad = optax.tree.get(state.inner, "value"), optax.tree.get(state.inner, "grad")
-    stored = _same(theta, state.point) & jnp.isfinite(value)
-    value, grad = jax.lax.cond(stored, lambda: (value, grad),
-                               lambda: jax.value_and_grad(value_fn)(theta))
-    updates, inner = opt.update(grad, state.inner, theta, value=value, grad=grad,
+    updates, inner = opt.update(grad_at, state.inner, theta, value=value_at, grad=grad_at,
                                 value_fn=value_fn)
     ok = _finite(updates)  # never step on a NaN: stay, the safeguard sees the same point
     updates = jax.tree.map(lambda u: jnp.where(ok, u, 0.0), updates)
     n_ls = optax.tree.get(inner, "num_linesearch_steps")
     return updates, LbfgsState(inner, optax.apply_updates(theta, updates),
-                               state.n_vg + (~stored).astype(state.n_vg.dtype) + n_ls)
+                               state.n_vg + fresh.astype(state.n_vg.dtype) + n_ls)
 
 
-def lbfgs(obj: Objective, base, problems, memory: int = 10, max_ls: int = 16) -> Method:
-    """L-BFGS with the zoom line search (at most `max_ls` value_and_grads per step)."""
+def _at(theta, point) -> bool:
+    """θ is exactly the stored point (host-side: decides which derivative work to do)."""
+    return all(np.array_equal(np.asarray(a), np.asarray(b))
+               for a, b in zip(jax.tree.leaves(theta), jax.tree.leaves(point)))
+
+
+def lbfgs(obj: Objective, base, problems, vg=None, memory: int = 10, max_ls: int = 16) -> Method:
+    """L-BFGS with the zoom line search (at most `max_ls` value_and_grads per step). `vg`
+    (θ, problems → ((loss, aux), ∇)) gives the gradient where the state holds none for θ
+    (default: reverse mode; `optimize.make_method` passes the tuner's `make_value_and_grad`)."""
+    vg = vg or (lambda theta, probs: _value_and_grad(theta, probs, obj, base))
+
     def init(theta):
         return LbfgsState(_lbfgs(memory, max_ls).init(theta), theta, jnp.zeros((), jnp.int32))
 
     def update(_, state, theta):
-        return _lbfgs_update(state, theta, problems, obj, memory, max_ls, base)
+        value_at = optax.tree.get(state.inner, "value")
+        fresh = not (_at(theta, state.point) and bool(jnp.isfinite(value_at)))
+        if fresh:
+            (value_at, _), grad_at = vg(theta, problems)
+        else:
+            grad_at = optax.tree.get(state.inner, "grad")
+        return _lbfgs_step(state, theta, value_at, grad_at, jnp.asarray(fresh), problems, obj,
+                           memory, max_ls, base)
 
     return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
+
+
+@functools.partial(jax.jit, static_argnums=(2,))
+def _value_and_grad(theta, problems, obj: Objective, base):
+    return jax.value_and_grad(obj.loss, has_aux=True)(theta, problems, base)
 
 
 # ----------------------------------------------------------------------------- Levenberg–Marquardt
@@ -217,13 +231,13 @@ def jacobian(obj, theta, problems, base):
     return r, J, n_div.astype(jnp.int32)
 
 
-@functools.partial(jax.jit, static_argnums=(3, 4))
-def _lm_update(state: LmState, theta, problems, obj: Objective, max_trials: int, base):
+jacobian_jit = jax.jit(jacobian, static_argnums=0)
+
+
+@functools.partial(jax.jit, static_argnums=(6, 7))
+def _lm_step(state: LmState, theta, r, J, n_div, fresh, problems, obj: Objective,
+             max_trials: int, base):
     x, unravel = ravel_pytree(theta)
-    fresh = ~_same(theta, state.point)
-    r, J, n_div = jax.lax.cond(fresh, lambda: jacobian(obj, theta, problems, base),
-                               lambda: (state.r, state.J, state.n_div))
-    n_div = n_div.astype(state.n_div.dtype)
     # back at the same point: the last step was refused (by the safeguard or by every trial)
     mu = jnp.where(fresh, state.mu, state.mu * state.nu)
     nu = jnp.where(fresh, state.nu, 2.0 * state.nu)
@@ -259,13 +273,18 @@ def lm(obj: Objective, base, problems, mu0: float = 1e-2, max_trials: int = 6) -
                        z, jnp.asarray(mu0, x.dtype), jnp.asarray(2.0, x.dtype), z, z)
 
     def update(_, state, theta):
-        return _lm_update(state, theta, problems, obj, max_trials, base)
+        fresh = not _at(theta, state.point)
+        r, J, n_div = (jacobian_jit(obj, theta, problems, base) if fresh
+                       else (state.r, state.J, state.n_div))
+        return _lm_step(state, theta, r, J, n_div, jnp.asarray(fresh), problems, obj,
+                        max_trials, base)
 
     return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
 
 
-def make(name: str, obj: Objective, base, problems) -> Method:
-    return {"lbfgs": lbfgs, "lm": lm}[name](obj, base, problems)
+def make(name: str, obj: Objective, base, problems, vg=None) -> Method:
+    """`lbfgs` (its gradient from `vg` where none is stored) or `lm`."""
+    return lbfgs(obj, base, problems, vg) if name == "lbfgs" else lm(obj, base, problems)
 
 
 def evaluations(state) -> dict:

@@ -3,7 +3,8 @@
 Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, and with
 `--tune-filters` log a (6, 2): positive by construction. The loss (`tuning.cost.loss`) spans every
 `--scenario`; each scenario's training flights draw their plant from the uncertainty spec
-(plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the smooth tanh(z/ε) law.
+(plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
+smooth tanh(z/ε) law.
 Safety (tilt, chattering, saturation, bound conditions 49/65/80) enters as penalties. The result
 is written only if it passes the validation gate (`tuning.gate`) on fresh flights; otherwise
 OUT.rejected.yaml is written and the exit status is 1.
@@ -153,7 +154,8 @@ def parse_args(argv=None) -> argparse.Namespace:
                         "flights")
     p.add_argument("--w-chatter", type=float, default=10.0, help="chattering penalty weight")
     p.add_argument("--max-saturation", type=float, default=0.02,
-                   help="limit of the fraction of time a rotor is saturated (motor limits on)")
+                   help="limit of the mean fraction of time a rotor is saturated, above the "
+                        "paper gains' on the same flights (motor limits on)")
     p.add_argument("--w-saturation", type=float, default=10.0, help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
     p.add_argument("--mode", default="reverse", choices=("reverse", "forward"),
@@ -275,12 +277,12 @@ def setup(args):
 def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
     """The optimizer `descent_step` runs: a curvature method of `tuning.curvature` (`lbfgs`, `lm`),
     or an optax first-order one (after gradient clipping) on `make_value_and_grad`."""
+    vg = make_value_and_grad(cfgs, cc, base, args.mode)
     if args.optimizer in curvature.METHODS:
         return curvature.make(args.optimizer, curvature.Objective(cfgs, cc, to_gains), base,
-                              problems)
+                              problems, vg)
     opt = optax.chain(optax.clip_by_global_norm(args.clip), OPTIMIZERS[args.optimizer](args.lr))
-    return curvature.Method(opt.init, make_value_and_grad(cfgs, cc, base, args.mode),
-                            jax.jit(opt.update))
+    return curvature.Method(opt.init, vg, jax.jit(opt.update))
 
 
 def tune(args, cfgs, cc, problems, base):

@@ -1,0 +1,71 @@
+"""The robust problem both methods tune, built by the tuner's own code.
+
+The study's settings become a `tuning.optimize` command line (`optimize.parse_args`), so the
+problem is `optimize.setup`'s: each scenario's training flights are sweep flights 2³⁰ + i with
+their plants drawn from the uncertainty spec and the failure inside the horizon
+(`tuning.training`), the loss is `tuning.cost.loss` (tail-aware objective, bound, tilt, chattering
+and saturation penalties). The held-out flights are the validation gate's: flights 0 … N−1 of the
+same seed scheme, disjoint from training, with the paper gains' reference figures on them.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax.flatten_util import ravel_pytree
+
+from tuning import cost, curvature, optimize, training
+
+
+class Problem(NamedTuple):
+    args: object  # the tuner's argparse Namespace (optimize.parse_args)
+    scen: dict  # {scenario: (cfg, nominal, spec, settle)}
+    cc: cost.CostConfig
+    cfgs: tuple
+    train: tuple  # training cost.Problem per scenario
+    held: tuple  # held-out cost.Problem per scenario (flights 0 … N−1)
+    paper: object  # paper Gains
+    base: object  # starting Gains (= paper)
+    obj: curvature.Objective  # the tuner's loss as a function of θ
+    x0: np.ndarray  # (n,) the start, flattened θ
+    unravel: object  # (n,) → θ
+
+    @property
+    def n(self) -> int:
+        return self.x0.shape[0]
+
+    @property
+    def forward_flight_s(self) -> float:
+        """Flight-seconds of one forward loss over the training flights of every scenario."""
+        return len(self.train) * self.args.seeds * self.args.horizon
+
+
+def tuner_args(scenarios, horizon: float, settle: float, seeds: int, holdout: int, seed: int,
+               tune_filters: bool, extra=()):
+    """The `tuning.optimize` command line of this problem (its defaults otherwise)."""
+    argv = [a for s in scenarios for a in ("--scenario", s)]
+    argv += ["--horizon", str(horizon), "--settle", str(settle), "--seeds", str(seeds),
+             "--validate", str(holdout), "--seed", str(seed), "--no-progress", *extra]
+    return optimize.parse_args(argv + (["--tune-filters"] if tune_filters else []))
+
+
+def heldout(cfg, cc, nominal, spec, settle, seed: int, count: int, paper) -> cost.Problem:
+    """Flights 0 … count−1 (the gate's) as a `cost.Problem`: `training.problem` at offset 0."""
+    plants, keys = training.draw_flights(spec, seed, 0, count, nominal)
+    settle = jnp.asarray(settle, dtype=jnp.zeros(()).dtype)
+    ref = jax.jit(cost.reference, static_argnums=(0, 1))(cfg, cc, nominal, plants, paper, keys,
+                                                         settle)
+    return cost.Problem(nominal, plants, keys, settle, ref)
+
+
+def make(args) -> Problem:
+    """The problem of a tuner Namespace `args` (from `tuner_args`)."""
+    scen, cc, cfgs, train, paper, base = optimize.setup(args)
+    held = tuple(heldout(cfg, cc, nominal, spec, settle, args.seed, args.validate, paper)
+                 for cfg, nominal, spec, settle in scen.values())
+    x0, unravel = ravel_pytree(optimize.to_theta(base, args.tune_filters))
+    return Problem(args, scen, cc, cfgs, train, held, paper, base,
+                   curvature.Objective(cfgs, cc, optimize.to_gains), np.asarray(x0), unravel)
