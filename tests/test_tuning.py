@@ -155,6 +155,18 @@ def test_gate_rejects_gains_that_fail_it(tmp_path, problem, capsys):
     assert "validation gate failed: scenario1: tilt" in capsys.readouterr().err
 
 
+def test_tuner_takes_an_airframe_file_and_records_it(tmp_path, problem):
+    """`--airframe` flies (and validates on) the 1 kg example quadrotor instead of the paper's, and
+    the gains file says so."""
+    out = tmp_path / "f.yaml"
+    frame = Path(__file__).parents[1] / "airframes" / "small_quad_1kg.yaml"
+    rc = optimize.main(_argv(out, 1, "--airframe", str(frame)))
+    written = out if rc == 0 else tmp_path / "f.rejected.yaml"
+    prov = yaml.safe_load(written.read_text())["provenance"]
+    assert prov["airframe"]["params"]["m"] == 1.0
+    assert prov["validation"]["scenario1"]["sat"]["paper"]["flights"] == 4
+
+
 def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, problem, capsys):
     """A learning rate of 50 on log-gains throws every step far out: nothing beats the start,
     so nothing is written and the exit status is 1."""

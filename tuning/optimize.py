@@ -27,7 +27,7 @@ import numpy as np
 import optax
 
 from dobjax.params import Gains, paper_gains, validate
-from tuning import cost, curvature, gate, training, uncertainty
+from tuning import airframe, cost, curvature, gate, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
 
@@ -125,6 +125,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--vary", action="append", default=[], metavar="NAME=KIND:VALUE",
                    help="override one spec entry (as in tuning.sweep)")
     p.add_argument("--init", default="paper", help="starting gains: 'paper' or a gains YAML file")
+    p.add_argument("--airframe", metavar="FILE.yaml", default=None,
+                   help="another quadrotor's Params (tuning/airframe.py); default the paper's")
     p.add_argument("--seeds", type=int, default=8, help="training flights per scenario")
     p.add_argument("--validate", type=int, default=512,
                    help="validation flights per scenario and law (disjoint from training)")
@@ -204,6 +206,9 @@ def check_args(args) -> None:
     out = Path(args.out)
     if out.is_dir():
         raise ValueError(f"--out {out} is a folder; give a file name")
+    ckpt = out.with_name(out.name + ".ckpt.npz")
+    if args.resume and not ckpt.exists():
+        raise ValueError(f"--resume: no checkpoint {ckpt}")
 
 
 def descent_step(tree, meta: dict, vg, update, problems):
@@ -236,10 +241,10 @@ def descent_step(tree, meta: dict, vg, update, problems):
     return (optax.apply_updates(theta, updates), opt_state, best_theta), meta
 
 
-RUN_KEYS = ("scenario", "spec", "vary", "init", "seeds", "seed", "horizon", "settle", "dt",
-            "lr", "optimizer", "clip", "objective", "alpha", "w_u", "w_psi", "w_bound", "safety",
-            "max_tilt", "w_tilt", "max_chatter", "w_chatter", "max_saturation", "w_saturation",
-            "tune_filters", "mode")
+RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
+            "dt", "lr", "optimizer", "clip", "objective", "alpha", "w_u", "w_psi", "w_bound",
+            "safety", "max_tilt", "w_tilt", "max_chatter", "w_chatter", "max_saturation",
+            "w_saturation", "tune_filters", "mode")
 
 
 def run_id(args) -> dict:
@@ -263,7 +268,8 @@ def setup(args):
     paper = paper_gains()
     if not args.settle < args.horizon:
         raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
-    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle)
+    frame = airframe.overrides(args.airframe)
+    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame)
             for name in args.scenario}
     base = resolve_gains(args.init, paper)
     for cfg, nominal, _, _ in scen.values():
@@ -294,8 +300,6 @@ def tune(args, cfgs, cc, problems, base):
     tree = (theta, method.init(theta), theta)  # decision variables, optimizer state, best point
     meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
     if args.resume:
-        if not ckpt.exists():
-            raise ValueError(f"--resume: no checkpoint {ckpt}")
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
     vg, update = method.vg, method.update
 
@@ -355,6 +359,7 @@ def main(argv=None) -> int:
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],
         loss_start=h0["loss"], loss_best=hb["loss"],
+        airframe=airframe.provenance(args.airframe) if args.airframe else None,
         uncertainty={n: uncertainty.spec_dict(s) for n, (_, _, s, _) in scen.items()},
         late_window_s={n: w for n, (_, _, _, w) in scen.items()},
         cost=dataclasses.asdict(cc), wall_s=round(wall, 1), validation=report,
