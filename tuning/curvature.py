@@ -20,15 +20,21 @@ safeguard is the backstop, not the step-size control:
   μ ← μ·max(1/3, 1 − (2ϱ − 1)³) on success, μ ← μ·ν, ν ← 2ν on failure). Trial points cost one
   forward pass each; the Jacobian is computed only at accepted points.
 
-  *Why `jax.jacfwd`*: there are m ≈ B·(2 + constraints) residuals per scenario (≥ 20) and
-  n = 16 or 28 decision variables, m ≥ n; forward mode gives all of J in one vectorised pass of
-  n tangents with memory independent of the horizon (no checkpointed reverse scan), i.e. J costs
-  what the forward-mode *gradient* (`optimize --mode forward`) costs, while reverse mode would need
-  m cotangent sweeps, or one per Gauss–Newton CG iteration through `jvp`/`vjp`. With J in hand
-  JᵀJ (n × n) is exact and the linear solve is free.
+  *Why `jax.jacfwd`*: a scenario has m = 2B + 6 residuals (B flight costs, B tilts, 3 chattering
+  channels, 3 bound conditions; + B with motor limits), m = 22 at the tuner's default B = 8, and
+  m grows with every scenario while n (16 or 28) does not. Forward mode gives all of J in one
+  vectorised pass of n tangents, with memory independent of the horizon (no checkpointed reverse
+  scan): J costs what the forward-mode *gradient* (`optimize --mode forward`) costs. Reverse mode
+  would need m cotangent sweeps through the checkpointed scan (`jacrev`), or one `jvp` + `vjp`
+  pair per CG iteration of an inexact Gauss–Newton solve. Measured on 8 flights of 30 s
+  (scenario 1, 16 variables, loaded 2-core CPU): a 16-tangent jacfwd of the loss took 38–54 s,
+  one reverse value_and_grad 78–84 s, a forward pass 1.1–1.3 s. With J in hand, JᵀJ (n × n) is
+  exact and the linear solve is free.
 
 The safeguard's value at θ comes from a forward pass (`vg` returns no gradient): derivatives are
-computed in `update`, only for points the safeguard accepted. Every state counts its evaluations
+computed in `update`, only for points the safeguard accepted, by one compiled function each (the
+tuner's value_and_grad, `jacobian_jit`) called outside the jitted steps, so no derivative program
+is compiled twice. Every state counts its evaluations
 (`n_vg` value_and_grads, `n_jac` Jacobians, `n_fwd` forward passes beyond the safeguard's one per
 step), so a caller can charge them (`experiments.study.budget`).
 """
