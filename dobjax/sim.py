@@ -1,6 +1,6 @@
 """The closed loop: one vector field, fixed-step RK4, nested `lax.scan` over time, vmap over seeds.
 
-Time runs as nested scans (segments → logged blocks → steps) under `jax.checkpoint`; `fold` lets a
+Time runs as nested scans (logged blocks → steps) under `jax.checkpoint`; `fold` lets a
 caller reduce the logged samples on the fly (the tuner's cost) so nothing of length T is stored.
 Dryden noise and the failure switch are held constant within a step (docs/values.md).
 
@@ -298,16 +298,16 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
         levels = 1 if n_blocks * _nbytes((flight0, acc0)) <= CHECKPOINT_BUDGET else 2
     if levels == 2:
         seg = _segment_length(n_blocks)
-        inner = jax.checkpoint(block)
+        inner = jax.checkpoint(block, prevent_cse=False)  # scan already keeps CSE out
 
-        @jax.checkpoint
+        @functools.partial(jax.checkpoint, prevent_cse=False)
         def segment(carry, _):
             return jax.lax.scan(inner, carry, None, length=seg)
 
         (flight, acc), ys = jax.lax.scan(segment, (flight0, acc0), None, length=n_blocks // seg)
         ys = jax.tree.map(lambda y: y.reshape((-1,) + y.shape[2:]), ys)
     else:
-        body = jax.checkpoint(block) if levels else block
+        body = jax.checkpoint(block, prevent_cse=False) if levels else block
         (flight, acc), ys = jax.lax.scan(body, (flight0, acc0), None, length=n_blocks)
     s, hold, k, alive = flight
     s_in, hold_in = _where(alive, (s, hold), (s0, hold0))
