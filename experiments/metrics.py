@@ -1,4 +1,4 @@
-"""Flight metrics shared by the experiment scripts: pure NumPy, one idea per function.
+"""Flight metrics of stored trajectories for the experiment reports, one idea per function.
 
 Errors follow the paper's sign (eqs 33, 67): e = desired − actual. Positions in metres, the heading
 error in radians inside the functions and in degrees in the reports. Every function takes plain
@@ -9,7 +9,12 @@ from __future__ import annotations
 
 import math
 
+import jax
+import jax.numpy as jnp
 import numpy as np
+
+from dobjax import metrics as flight
+from dobjax.params import Params
 
 OUTPUTS = ("x", "y", "z", "psi")  # the four tracked outputs, x1 = (x, y), x5 = (z, ψ)
 OUTPUT_UNITS = ("m", "m", "m", "deg")
@@ -20,17 +25,11 @@ INPUT_UNITS = ("N", "Nm", "Nm", "Nm")
 BAND = (0.05, 0.05, 0.05, math.radians(1.0))  # settling band of x, y, z [m] and ψ [rad]
 
 
-def wrap_angle(a):
-    """Angle(s) wrapped to [−π, π)."""
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
-
-
 def tracking_errors(X, x1d, x5d):
-    """(N, 4) errors e = desired − actual of x, y, z [m] and ψ [rad] (wrapped), X in paper order."""
-    X = np.asarray(X)
-    ex, ey = x1d[0] - X[:, 0], x1d[1] - X[:, 1]
-    ez, epsi = x5d[0] - X[:, 8], wrap_angle(x5d[1] - X[:, 9])
-    return np.stack([ex, ey, ez, epsi], axis=1)
+    """(N, 4) errors e = desired − actual of x, y, z [m] and ψ [rad] (wrapped), X (N, 12) in paper
+    order: `dobjax.metrics.tracking_error`, the one definition the tuner and the sweep use too."""
+    setpoint = Params()._replace(x1d=jnp.asarray(x1d), x5d=jnp.asarray(x5d))
+    return np.asarray(jax.vmap(lambda x: flight.tracking_error(x, setpoint))(jnp.asarray(X)))
 
 
 def frozen_from(X) -> int:
