@@ -173,7 +173,7 @@ def test_flight_weights_reproduce_the_aggregate():
     for objective in cost.OBJECTIVES:
         cc = cost.CostConfig(objective=objective, alpha=0.25)
         w = curvature.flight_weights(cc, J)
-        # by hand: mean 1.5625, CVaR of the 2 worst (4, 3) = 3.5
-        want = {"mean": 1.5625, "cvar": 3.5, "mean+cvar": 0.5 * (1.5625 + 3.5)}[objective]
+        # by hand: mean 11.5 / 8 = 1.4375, CVaR of the 2 worst (4, 3) = 3.5
+        want = {"mean": 1.4375, "cvar": 3.5, "mean+cvar": 0.5 * (1.4375 + 3.5)}[objective]
         assert float(w @ J) == pytest.approx(want)
         assert float(cost.aggregate(cc, J)) == pytest.approx(want)
