@@ -23,6 +23,7 @@ from tuning.gains_io import save_gains
 from tuning.io import cli_errors
 
 ROOT = Path(__file__).resolve().parents[1]
+# Subprocess timeouts only catch a hang: a loaded 2-core machine starts JAX in minutes.
 N, HORIZON, SETTLE = 12, 1.5, 0.5
 ARGS = ["--seeds", str(N), "--horizon", str(HORIZON), "--settle", str(SETTLE), "--batch", "4",
         "--x64", "--quiet"]
@@ -93,7 +94,7 @@ def test_sharded_over_four_devices_equals_unsharded(runs, tmp_path):
     env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=4")
     cmd = [sys.executable, "-m", "tuning.sweep", *ARGS, "--compare", str(second), "--chunk", "8",
            "--out", str(tmp_path / "d4")]
-    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr
     assert json.loads((tmp_path / "d4" / "run.json").read_text())["devices"] == 4
     _assert_same_flights(_rows(runs["a"]), _rows(tmp_path / "d4"))
@@ -131,7 +132,7 @@ def test_two_processes_under_jax_distributed(runs, tmp_path):
                               cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                               text=True) for i in range(2)]
     for p in procs:
-        _, err = p.communicate(timeout=300)
+        _, err = p.communicate(timeout=900)
         assert p.returncode == 0, err
     run = json.loads((tmp_path / "mh" / "run.json").read_text())
     assert run["processes"] == 2 and run["devices"] == 2
@@ -290,7 +291,7 @@ def test_bad_spec_exit_status_from_the_command_line(tmp_path):
     spec.write_text(BAD_SPECS["unknown parameter"])
     out = tmp_path / "out"
     proc = subprocess.run([sys.executable, "-m", "tuning.sweep", "--spec", str(spec), "--out",
-                           str(out)], cwd=ROOT, capture_output=True, text=True, timeout=120)
+                           str(out)], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "unknown parameter" in proc.stderr
     assert not out.exists()
