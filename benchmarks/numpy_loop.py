@@ -1,6 +1,6 @@
 """Scenario 1 as a plain NumPy float64 RK4 loop: the baseline `benchmarks/throughput.py` divides by.
 
-What a user without JAX would write, straight from the paper's equations (and DESIGN.md §3–4 for
+What a user without JAX would write, straight from the paper's equations (and docs/corrections.md, docs/values.md for
 what the paper leaves open): one flight, one Python-level RK4 step after another, a flat state
 vector, scalar trigonometry from `math`. It shares no code with `dobjax`; `tests/test_numpy_loop.py`
 checks that the two agree, so the ratio in the throughput benchmark compares the same flight.
@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-# Table 1, Table 4 and DESIGN.md §4 (scenario 1: wind, gusts, Dryden, front-rotor failure, `sat`).
+# Table 1, Table 4 and docs/values.md (scenario 1: wind, gusts, Dryden, front-rotor failure, `sat`).
 SCENARIO1 = dict(
     m=2.25, g=9.81, I=(41.3e-3, 42.2e-3, 75.9e-3), rho=1.225, Cd=(1.0, 1.0, 1.0),
     Ab=(0.01, 0.01, 0.02), la=0.2, b=3.0e-5, kd=1.0e-6, v_const=(-4.0, -4.0, -2.0),
@@ -176,7 +176,7 @@ class Scenario1:
             [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
             [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
             [-st, sf * ct, cf * ct],
-        ])  # eq (1), R(3,1) = −sθ (DESIGN.md §3.4)
+        ])  # eq (1), R(3,1) = −sθ (docs/corrections.md)
         rel = v - v_wind
         drag = -0.5 * P["rho"] * P["Cd"] * (np.abs(R) @ P["Ab"]) * rel * np.abs(rel)
 

@@ -1,7 +1,7 @@
 """The paper's bound conditions (49, 65, 80): l_j > ‖h_j e_j,max‖∞, j ∈ {2, 4, 6}.
 
 e_r = d_r − d̂_r is the DOB estimation error of disturbance block r (eq 23 / 46), e_r,max its
-measured maximum over time and over every flight given (DESIGN.md §6). The first `T_SKIP` seconds
+measured maximum over time and over every flight given (docs/tuning.md). The first `T_SKIP` seconds
 are left out: d̂(0) = 0 while d(0) ≠ 0 makes the first instants an observer start-up transient,
 not an estimation error the discontinuous terms are meant to dominate.
 
