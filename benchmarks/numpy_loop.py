@@ -2,8 +2,9 @@
 
 What a user without JAX would write, straight from the paper's equations (and docs/corrections.md,
 docs/values.md for what the paper leaves open): one flight, one Python-level RK4 step after
-another, a flat state vector, scalar trigonometry from `math`. It shares no code with `dobjax`; `tests/test_numpy_loop.py`
-checks that the two agree, so the ratio in the throughput benchmark compares the same flight.
+another, a flat state vector, scalar trigonometry from `math`. It shares no code with `dobjax`;
+`tests/test_numpy_loop.py` checks that the two agree, so the ratio in the throughput benchmark
+compares the same flight.
 
 State (61,) = X (12, paper ordering, eq 21) | filters H1..H6 outputs y (6, 2) | their rates ẏ (6, 2)
 | compensators w11 w12 w13 w21 w22 w31 w51 (7, 2) | DOB state z (6) | Dryden filter states (5).
