@@ -1,6 +1,14 @@
 """x64 for every test (references are float64) and loud shape bugs."""
 
+import os
+
 import jax
+
+# No persistent compilation cache in tests: command lines run in-process here and their
+# `tuning.io.configure_jax` would switch it on for the rest of the session (subprocesses inherit
+# this too). A test run then depends on nothing left by an earlier one; and a cache write
+# segfaulted once inside a test session (jax 0.10.2, CPU, x64) while other processes used it.
+os.environ["DOBJAX_CACHE_DIR"] = ""
 
 jax.config.update("jax_enable_x64", True)
 jax.config.update("jax_numpy_rank_promotion", "raise")
