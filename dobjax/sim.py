@@ -151,12 +151,12 @@ def control_sample(s: State, hold: Hold, j, key, cfg: Config, params: Params, ga
     """Sample j of the discrete-time controller (module docstring): measure, compute U_j and d̂_j,
     advance the controller one period by one RK4 step with Y_j held, queue U_j."""
     Y = measurement(s.X, key, j, cfg, params)
-    U, _, dhat = controller.control(Y, s.ctrl, gains, model, cfg)
 
     def rate(_, c):
-        return controller.control(Y, c, gains, model, cfg)[1]
+        U, dc, dhat = controller.control(Y, c, gains, model, cfg)
+        return dc, (U, dhat)
 
-    ctrl = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt)
+    ctrl, (U, dhat) = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt, has_aux=True)
     return s._replace(ctrl=ctrl), Hold(jnp.concatenate([hold.queue[1:], U[None]]), Y, dhat)
 
 
