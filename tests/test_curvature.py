@@ -129,6 +129,7 @@ def flight():
     return args, cc, cfgs, problems, base
 
 
+@pytest.mark.slow  # compiles a 16-tangent jacfwd of the closed loop
 def test_residuals_square_to_the_tuning_loss(flight):
     """‖r‖² = cost.loss with the tilt penalty active (limit 0.5°: every flight exceeds it), and
     the Jacobian of r matches central differences."""

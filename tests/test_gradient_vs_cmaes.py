@@ -145,6 +145,7 @@ def prob():
     return problem.make(args)
 
 
+@pytest.mark.slow  # builds the problem: compiles the paper gains' reference flights
 def test_heldout_flights_are_the_gates_and_disjoint_from_training(prob):
     cfg, nominal, spec, settle = prob.scen["scenario1"]
     for i in range(N_HELD):  # flight i of the sweep's seed scheme, as the gate flies it
