@@ -21,7 +21,7 @@ def _probe(**env):
     full.update(env, JAX_PLATFORMS="cpu", HOME=env.get("HOME", os.environ.get("HOME", "/")),
                 PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]))
     proc = subprocess.run([sys.executable, "-c", PROBE], env=full, capture_output=True, text=True,
-                          timeout=120, cwd=root)
+                          timeout=600, cwd=root)  # hangs only: a loaded JAX starts in 100 s
     assert proc.returncode == 0, proc.stderr[-2000:]
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
