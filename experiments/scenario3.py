@@ -72,7 +72,13 @@ ROTORS = pl.Kind([(f"rotor {i}" + (" (front)" if i == 1 else ""), f"$T_{i}$ [N]"
 MEASURED = pl.Kind([("x", "x [m]"), ("altitude z", "z [m]"), ("roll", r"$\phi$ [deg]"),
                     ("roll rate", "p [deg/s]")], (2, 2),
                    lambda c: c.traj.X[:, [0, 8, 4, 6]] * [1.0, 1.0, 180 / np.pi, 180 / np.pi])
-WINDOW = (20.0, 20.2)  # [s] of the measured-vs-true figure: 50 control periods
+WINDOW_START, WINDOW_S = 20.0, 0.2  # [s] the measured-vs-true figure: 50 control periods
+
+
+def window(horizon: float) -> tuple[float, float]:
+    """The measured-vs-true figure's time span: from 20 s, or the flight's last 0.2 s."""
+    start = max(0.0, min(WINDOW_START, horizon - WINDOW_S))
+    return start, min(start + WINDOW_S, horizon)
 
 
 def runs(gains_spec: str, horizon: float, airframe=None) -> list[ex.Run]:
@@ -83,7 +89,7 @@ def runs(gains_spec: str, horizon: float, airframe=None) -> list[ex.Run]:
             for name in ("scenario1", "scenario3")]
 
 
-def derived_flights(todo: list[ex.Run], flights: dict) -> tuple[dict, dict]:
+def derived_flights(todo: list[ex.Run], flights: dict, span) -> tuple[dict, dict]:
     """(runs, traces) of every curve the figures draw, by Line name."""
     s1, s3 = (flights[r.name].traj for r in todo)
     p3 = todo[1].params
@@ -95,7 +101,7 @@ def derived_flights(todo: list[ex.Run], flights: dict) -> tuple[dict, dict]:
     front = np.where(s3.t >= float(p3.t_fail), float(p3.lam), 1.0) * float(p3.thrust_max)
     limit = np.column_stack([front] + [np.full_like(front, float(p3.thrust_max))] * 3)
     seen = s3._replace(X=s3.X_measured)
-    keep = (s3.t >= WINDOW[0]) & (s3.t <= WINDOW[1])
+    keep = (s3.t >= span[0] - 1e-9) & (s3.t <= span[1] + 1e-9)
     traces = {"s1": s1, "s3": s3, "s1_rotors": rotors(s1, s1.U_applied),
               "s3_rotors": rotors(s3, s3.U_applied), "s3_cmd": rotors(s3, s3.U),
               "limit": RotorTrace(s3.t, s3.X, False, limit),
@@ -121,18 +127,18 @@ def figures() -> list[pl.Spec]:
     ]
 
 
-def measured_figure(by_name: dict, trajs: dict, out: Path) -> None:
+def measured_figure(by_name: dict, trajs: dict, span, out: Path) -> None:
     """The measured vs true state in a short window, where the hold and the noise show."""
     lines = [S3_TRUE._replace(run="s3_window"), S3_SEEN._replace(run="s3_seen_window")]
     spec = pl.Spec("s3_measured.png", MEASURED,
-                   f"Scenario 3: measured vs true state, t = {WINDOW[0]:g}–{WINDOW[1]:g} s",
+                   f"Scenario 3: measured vs true state, t = {span[0]:g}–{span[1]:g} s",
                    lines, "250 Hz samples (held, drawn as steps) with RTK-GNSS + IMU noise; the "
                           "command acts one sample later")
     curves = [pl.Curve(ln, trajs[ln.run], np.asarray(by_name[ln.run].params.x1d),
                        np.asarray(by_name[ln.run].params.x5d)) for ln in lines]
-    fig = pl.figure(spec.kind, curves, spec.title, t_max=WINDOW[1], note=spec.note)
+    fig = pl.figure(spec.kind, curves, spec.title, t_max=span[1], note=spec.note)
     for ax in fig.axes:
-        ax.set_xlim(*WINDOW)
+        ax.set_xlim(*span)
         ax.relim(visible_only=True)
         ax.autoscale_view()
     pl.save(fig, out / spec.file)
@@ -159,11 +165,12 @@ def field_metrics(traj, params) -> dict:
 def fly(args) -> int:
     todo = runs(args.gains, args.horizon, args.airframe)
     flights = ex.fly_all(todo, args.seed, "scenario 1 and 3", args.out)
-    by_name, trajs = derived_flights(todo, flights)
+    span = window(args.horizon)
+    by_name, trajs = derived_flights(todo, flights, span)
     out = Path(args.out)
     ex.stage(f"writing figures and metrics.json to {out}")
     pl.write_figures(figures(), by_name, trajs, out, pl.scenario1_events(todo[0].params))
-    measured_figure(by_name, trajs, out)
+    measured_figure(by_name, trajs, span, out)
     doc = ex.report("scenario3", todo, flights, seed=args.seed, horizon_s=args.horizon,
                     gains=args.gains, airframe=ex.airframe_record(args.airframe))
     for run in todo:
@@ -300,9 +307,9 @@ def heatmap(cells: dict, axes: Axes) -> bytes:
             ax = panels[r, j]
             im = ax.imshow(data[j], cmap=cmap, vmin=lim[0], vmax=lim[1], aspect="auto")
             for (a, b), v in np.ndenumerate(data[j]):
-                ax.text(b, a, "—" if np.isnan(v) else f"{v:.0f}" if r == 0 else f"{v:.1f}",
-                        ha="center", va="center", fontsize=8,
-                        color="white" if r == 1 or v > 50 else "black")
+                ax.text(b, a, "all\ndiverged" if np.isnan(v) else f"{v:.0f}" if r == 0
+                        else f"{v:.1f}", ha="center", va="center", fontsize=8,
+                        color="black" if np.isnan(v) or (r == 0 and v <= 50) else "white")
             ax.set_xticks(range(len(noise)), [f"×{n:g}" for n in noise])
             ax.set_yticks(range(len(rates)), [f"{x:g} Hz" for x in rates])
             ax.set_xlabel("sensor noise (× default std)")

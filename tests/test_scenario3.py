@@ -87,3 +87,32 @@ def test_derivatives_through_limit_hold_and_noise_match_central_differences():
         fd = (up - down) / (2 * h)
         assert abs(exact) > 1e-4 * float(value), (name, exact)  # this path carries a derivative
         assert exact == pytest.approx(fd, rel=1e-6), (name, exact, fd)
+
+
+@pytest.mark.slow
+def test_the_experiment_writes_its_figures_metrics_and_a_grid(tmp_path):
+    """experiments/scenario3.py end to end: the flights (2 s) and a 1 × 2 × 1 grid of 4 flights
+    per cell, then a --resume that flies nothing."""
+    import json
+
+    from experiments import scenario3
+
+    out = tmp_path / "s3"
+    assert scenario3.main(["--out", str(out), "--horizon", "2"]) == 0
+    for name in ("s3_position_errors.png", "s3_attitude.png", "s3_rotors.png",
+                 "s3_measured.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    runs = json.loads((out / "metrics.json").read_text())["runs"]
+    assert set(runs) == {"scenario1", "scenario3"} and not runs["scenario3"]["diverged"]
+    assert runs["scenario1"]["measured_minus_true_rms"]["position_m"] == 0.0
+    assert 0.015 < runs["scenario3"]["measured_minus_true_rms"]["position_m"] < 0.03  # 2 cm
+    grid = ["--grid", "--out", str(out), "--seeds", "4", "--grid-horizon", "1", "--rates", "250",
+            "--noise", "0", "1", "--twr", "2"]
+    assert scenario3.main(grid) == 0
+    cells = json.loads((out / "grid.json").read_text())["cells"]
+    assert sorted(cells) == ["rate=250Hz,noise=x0,twr=2", "rate=250Hz,noise=x1,twr=2"]
+    assert all(c["flights"] == 4 and c["divergence_rate"] == 0 for c in cells.values())
+    assert "| 250 Hz | 0 % · " in (out / "grid.md").read_text()
+    assert (out / "grid_heatmap.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert scenario3.main(grid + ["--resume"]) == 0
+    assert json.loads((out / "grid.json").read_text())["cells"] == cells  # nothing re-flown
