@@ -208,8 +208,9 @@ def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_valid
     gains = paper_gains()
     sweep_cfg = dataclasses.replace(cfg, disc="sat")
     res = montecarlo.run(sweep_cfg, nominal, {"paper": gains}, spec, n, seed=0, settle=settle)
-    for name in ("m", "lam", "t_fail"):
-        np.testing.assert_array_equal(res.draws[name], np.asarray(getattr(plants, name)))
+    for name in ("m", "lam", "t_fail"):  # the same draws; the sharded program may round the
+        # affine map of a uniform draw differently in the last bit
+        np.testing.assert_allclose(res.draws[name], np.asarray(getattr(plants, name)), rtol=1e-15)
     stats, div = jax.vmap(lambda p, k: metrics.flight_stats(sweep_cfg, nominal, p, gains, k,
                                                             settle))(plants, k_val)
     mine = metrics.exact(stats, gains, cfg.dt * cfg.log_every)

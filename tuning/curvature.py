@@ -240,7 +240,7 @@ def jacobian(obj, theta, problems, base):
 jacobian_jit = jax.jit(jacobian, static_argnums=0)
 
 
-@functools.partial(jax.jit, static_argnums=(6, 7))
+@functools.partial(jax.jit, static_argnums=(7, 8))
 def _lm_step(state: LmState, theta, r, J, n_div, fresh, problems, obj: Objective,
              max_trials: int, base):
     x, unravel = ravel_pytree(theta)
