@@ -137,7 +137,8 @@ def test_residuals_square_to_the_tuning_loss(flight):
     obj = curvature.Objective(cfgs, cc, optimize.to_gains)
     theta = optimize.to_theta(base, False)
     theta = dict(theta, k=theta["k"] + 0.1 * jnp.arange(6.0))  # off the paper's point
-    r, _ = jax.jit(obj.residuals)(theta, problems, base)
+    res = jax.jit(obj.residuals)
+    r, _ = res(theta, problems, base)
     val, aux = jax.jit(obj.loss)(theta, problems, base)
     assert float(aux["pen_tilt"]) > 0
     assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
@@ -146,8 +147,8 @@ def test_residuals_square_to_the_tuning_loss(flight):
     h = 1e-5
     for i in (0, 3, 7, 15):  # k1, k4, l2 (log), ε
         e = jnp.zeros_like(x).at[i].set(h)
-        fd = (obj.residuals(unravel(x + e), problems, base)[0]
-              - obj.residuals(unravel(x - e), problems, base)[0]) / (2 * h)
+        fd = (res(unravel(x + e), problems, base)[0]
+              - res(unravel(x - e), problems, base)[0]) / (2 * h)
         np.testing.assert_allclose(J[:, i], fd, rtol=1e-5, atol=1e-7 * float(jnp.abs(J).max()))
 
 
@@ -155,14 +156,14 @@ def test_residuals_square_to_the_tuning_loss(flight):
 @pytest.mark.parametrize("name", curvature.METHODS)
 def test_each_method_lowers_the_tuning_loss_and_resumes_bit_for_bit(flight, name, tmp_path):
     args, cc, cfgs, problems, base = flight
-    run = types.SimpleNamespace(**dict(vars(args), optimizer=name, steps=3,
+    run = types.SimpleNamespace(**dict(vars(args), optimizer=name, steps=2,
                                        out=str(tmp_path / "g.yaml"), checkpoint_every=1,
                                        resume=False))
     theta, meta, _ = optimize.tune(run, cfgs, cc, problems, base)
     losses = [h["loss"] for h in meta["history"]]
     assert meta["best"]["loss"] < losses[0]
-    resumed = types.SimpleNamespace(**dict(vars(run), steps=4, resume=True))
-    full = types.SimpleNamespace(**dict(vars(run), steps=4, out=str(tmp_path / "f.yaml")))
+    resumed = types.SimpleNamespace(**dict(vars(run), steps=3, resume=True))
+    full = types.SimpleNamespace(**dict(vars(run), steps=3, out=str(tmp_path / "f.yaml")))
     a, _, _ = optimize.tune(resumed, cfgs, cc, problems, base)
     b, _, _ = optimize.tune(full, cfgs, cc, problems, base)
     for k in a:

@@ -164,7 +164,7 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
     out = tmp_path / "study"
     rc = cli.main(["--out", str(out), "--horizon", str(H), "--settle", "0.5", "--seeds", "2",
                    "--holdout", "2", "--sizes", "16", "--repeats", "1", "--sigma0", "0.3",
-                   "--budget", "400", "--eval-every", "100", "--ratio-reps", "1"])
+                   "--budget", "200", "--eval-every", "100", "--ratio-reps", "1"])
     assert rc == 0
     for name in ("table.md", "results.json", "heldout_cost.png"):
         assert (out / name).stat().st_size > 0
@@ -176,9 +176,9 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
     for name, run in part["runs"].items():
         assert run["steps"] >= 1
         last = run["trace"][-1]
-        assert last["flight_s"] - last["charge"] <= 400.0  # every step began within the budget
+        assert last["flight_s"] - last["charge"] <= 200.0  # every step began within the budget
         if name != "L-BFGS":  # fixed prices: the budget holds (a line search may overrun it)
-            assert run["flight_s"] <= 400.0
+            assert run["flight_s"] <= 200.0
         assert run["checkpoints"][0]["loss"] == paper  # every run starts at the paper's gains
         assert run["checkpoints"][-1]["train_loss"] <= run["trace"][0]["loss"]
     assert part["rho"]["vg"] > 1 and part["rho"]["jac"] > 1

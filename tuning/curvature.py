@@ -121,8 +121,8 @@ def _lbfgs_step(state: LbfgsState, theta, value_at, grad_at, fresh, problems, ob
     ok = _finite(updates)  # never step on a NaN: stay, the safeguard sees the same point
     updates = jax.tree.map(lambda u: jnp.where(ok, u, 0.0), updates)
     n_ls = optax.tree.get(inner, "num_linesearch_steps")
-    return updates, LbfgsState(inner, optax.apply_updates(theta, updates),
-                               state.n_vg + fresh.astype(state.n_vg.dtype) + n_ls)
+    n_vg = state.n_vg + fresh.astype(state.n_vg.dtype) + n_ls.astype(state.n_vg.dtype)
+    return updates, LbfgsState(inner, optax.apply_updates(theta, updates), n_vg)
 
 
 def _at(theta, point) -> bool:
@@ -138,7 +138,10 @@ def lbfgs(obj: Objective, base, problems, vg=None, memory: int = 10, max_ls: int
     vg = vg or (lambda theta, probs: _value_and_grad(theta, probs, obj, base))
 
     def init(theta):
-        return LbfgsState(_lbfgs(memory, max_ls).init(theta), theta, jnp.zeros((), jnp.int32))
+        # strong types throughout, as `_lbfgs_step` returns them (else its second call recompiles)
+        inner = jax.tree.map(lambda v: jax.lax.convert_element_type(v, v.dtype),
+                             _lbfgs(memory, max_ls).init(theta))
+        return LbfgsState(inner, theta, jnp.zeros((), jnp.int32))
 
     def update(_, state, theta):
         value_at = optax.tree.get(state.inner, "value")

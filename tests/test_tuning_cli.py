@@ -1,0 +1,137 @@
+"""The tuner's command line: resume, the validation gate, airframes, exit codes, and the
+training/validation split against the sweep (short flights: 1.5 s, 2 training flights)."""
+
+import dataclasses
+import json
+from pathlib import Path
+
+import jax
+import numpy as np
+import pytest
+import yaml
+
+from dobjax import metrics
+from dobjax.params import paper_gains
+from tuning import gate, montecarlo, optimize, training, uncertainty
+from tuning.gains_io import load_gains
+
+HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
+SETTLE = 0.5  # late window and failure onset (drawn in [0.5, 1.2] s) inside the flight
+
+
+def _argv(out, steps, *extra):
+    return ["--horizon", str(HORIZON), "--settle", str(SETTLE), "--seeds", "2", "--validate", "4",
+            "--steps", str(steps), "--tune-filters", "--checkpoint-every", "2", "--out", str(out),
+            "--no-progress", "--history", str(out) + ".history.json", *extra]
+
+
+def _history(out):
+    return json.loads(Path(str(out) + ".history.json").read_text())
+
+
+def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch):
+    assert optimize.main(_argv(tmp_path / "a.yaml", 4)) == 0
+
+    real_save = optimize.save_checkpoint
+
+    def save_then_die(*args, **kwargs):
+        real_save(*args, **kwargs)
+        raise KeyboardInterrupt  # killed right after the checkpoint at step 2
+
+    monkeypatch.setattr(optimize, "save_checkpoint", save_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        optimize.main(_argv(tmp_path / "b.yaml", 4))
+    assert not (tmp_path / "b.yaml").exists()
+    monkeypatch.setattr(optimize, "save_checkpoint", real_save)
+    assert optimize.main(_argv(tmp_path / "b.yaml", 4, "--resume")) == 0
+
+    a, b = load_gains(tmp_path / "a.yaml"), load_gains(tmp_path / "b.yaml")
+    for name in a._fields:
+        np.testing.assert_array_equal(np.asarray(getattr(a, name)), np.asarray(getattr(b, name)))
+    assert [h["loss"] for h in _history(tmp_path / "a.yaml")] == \
+        [h["loss"] for h in _history(tmp_path / "b.yaml")]
+    assert not np.array_equal(a.k, paper_gains().k)  # it did move
+
+
+def test_resume_refuses_a_different_run(tmp_path):
+    optimize.main(_argv(tmp_path / "a.yaml", 2))
+    with pytest.raises(ValueError, match="different run.*lr"):
+        optimize.main(_argv(tmp_path / "a.yaml", 4, "--resume", "--lr", "0.5"))
+
+
+def test_gate_rejects_gains_that_fail_it(tmp_path, capsys):
+    """A tilt limit below what any gains fly (1°): the gate fails, --out is not written, the
+    gains go to OUT.rejected.yaml with the failed check in their provenance, exit status 1."""
+    out = tmp_path / "g.yaml"
+    assert optimize.main(_argv(out, 1, "--max-tilt", "1")) == 1
+    assert not out.exists()
+    rejected = tmp_path / "g.rejected.yaml"
+    prov = yaml.safe_load(rejected.read_text())["provenance"]
+    assert prov["gate_passed"] is False
+    assert prov["gate"]["scenario1: tilt"]["passed"] is False
+    assert "validation gate failed: scenario1: tilt" in capsys.readouterr().err
+
+
+def test_tuner_takes_an_airframe_file_and_records_it(tmp_path):
+    """`--airframe` flies (and validates on) the 1 kg example quadrotor instead of the paper's, and
+    the gains file says so."""
+    out = tmp_path / "f.yaml"
+    frame = Path(__file__).parents[1] / "airframes" / "small_quad_1kg.yaml"
+    rc = optimize.main(_argv(out, 1, "--airframe", str(frame)))
+    written = out if rc == 0 else tmp_path / "f.rejected.yaml"
+    prov = yaml.safe_load(written.read_text())["provenance"]
+    assert prov["airframe"]["params"]["m"] == 1.0
+    assert prov["validation"]["scenario1"]["sat"]["paper"]["flights"] == 4
+
+
+def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, capsys):
+    """A learning rate of 50 on log-gains throws every step far out: nothing beats the start,
+    so nothing is written and the exit status is 1."""
+    out = tmp_path / "n.yaml"
+    assert optimize.main(_argv(out, 3, "--lr", "50", "--clip", "1000")) == 1
+    assert not out.exists() and not (tmp_path / "n.rejected.yaml").exists()
+    assert "every step was rejected" in capsys.readouterr().err
+
+
+def test_gate_checks_divergence_against_the_paper():
+    """One more divergence than the paper's fails; as many passes (hand-made figures)."""
+    def figs(diverged):
+        return dict(flights=100, diverged=diverged, divergence_ci95=[0, 1],
+                    rms_late_mm=dict(mean=1, p50=1, p95=1, p99=1), tilt_deg=dict(p95=5, max=6),
+                    chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
+                    bounds_hold=1.0)
+
+    for tuned, ok in ((2, True), (3, False)):
+        report = {"sat": {"paper": figs(2), "tuned": figs(tuned)}}
+        got = dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))
+        assert got["divergence"] is ok and got["tilt"] and got["chattering"] and got["bounds"]
+    report = {"sat": {"paper": figs(0), "tuned": figs(0) | dict(chatter=[1.0, 2.5, 1.0])}}
+    assert not dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))[
+        "chattering"]
+
+
+def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_validation(tmp_path):
+    """Training flights are sweep flights 2^30 + i, validation flights are sweep flights 0…N−1:
+    no turbulence key in common; and `python -m tuning.sweep` with the tuner's spec flies the
+    validation flights with exactly the tuner's draws and the tuner's per-flight metrics."""
+    cfg, nominal, spec, settle = training.scenario_spec(
+        "scenario1", dict(uncertainty.load_spec(uncertainty.DEFAULT_SPEC)), 2.0, 1e-3, 1.0)
+    n = 4
+    _, k_train = training.draw_flights(spec, 0, training.TRAIN_OFFSET, 64, nominal)
+    plants, k_val = training.draw_flights(spec, 0, 0, n, nominal)
+    raw = lambda k: {tuple(np.asarray(jax.random.key_data(x)).ravel()) for x in k}  # noqa: E731
+    assert not raw(k_train) & raw(k_val) and len(raw(k_train)) == 64
+
+    gains = paper_gains()
+    sweep_cfg = dataclasses.replace(cfg, disc="sat")
+    res = montecarlo.run(sweep_cfg, nominal, {"paper": gains}, spec, n, seed=0, settle=settle)
+    for name in ("m", "lam", "t_fail"):  # the same draws; the sharded program may round the
+        # affine map of a uniform draw differently in the last bit
+        np.testing.assert_allclose(res.draws[name], np.asarray(getattr(plants, name)), rtol=1e-15)
+    stats, div = jax.vmap(lambda p, k: metrics.flight_stats(sweep_cfg, nominal, p, gains, k,
+                                                            settle))(plants, k_val)
+    mine = metrics.exact(stats, gains, cfg.dt * cfg.log_every)
+    np.testing.assert_allclose(res.metrics["paper"]["rms_pos_m"], mine["rms_pos_m"], rtol=1e-12)
+    np.testing.assert_allclose(res.metrics["paper"]["max_tilt_deg"], mine["max_tilt_deg"],
+                               rtol=1e-12)
+    assert not np.any(div)
