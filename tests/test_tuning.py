@@ -77,24 +77,21 @@ def test_gradient_matches_central_differences(problem, fd_grad, mode):
 
 def test_no_nan_gradient_in_tuning_box(problem):
     """32 random gain draws, log-uniform within ×/÷ 3 of the paper's (ε in [0.1, 1], L_d in
-    [1, 40]): the reverse-mode gradient is finite for each."""
+    [1, 40]): the tuner's reverse-mode gradient is finite for each (the program compiled once,
+    as for the central-difference check above)."""
     cfgs, cc, probs, gains, theta = problem
     rng = np.random.default_rng(0)
     n = 32
     draws = {name: np.asarray(v) + rng.uniform(-np.log(3), np.log(3), (n,) + v.shape)
              for name, v in theta.items()}
-    draws["Ld"] = jnp.asarray(rng.uniform(np.log(1.0), np.log(40.0), (n, 6)))
-    draws["eps"] = jnp.asarray(rng.uniform(np.log(0.1), np.log(1.0), n))
-    grad_of = jax.value_and_grad(optimize._loss, has_aux=True)
-    first = probs[0]
-    one = (first._replace(plants=jax.tree.map(lambda x: x[:1], first.plants),
-                          keys=first.keys[:1]),)  # the first flight only
-    all_draws = jax.jit(jax.vmap(lambda th: grad_of(th, one, cfgs, cc, gains)))
-    (val, aux), grad = all_draws(draws)
-    assert np.all(np.isfinite(val))
-    for name, g in grad.items():
-        bad = ~np.all(np.isfinite(np.asarray(g).reshape(n, -1)), axis=1)
-        assert not bad.any(), f"NaN gradient w.r.t. {name} at draws {np.flatnonzero(bad)}"
+    draws["Ld"] = rng.uniform(np.log(1.0), np.log(40.0), (n, 6))
+    draws["eps"] = rng.uniform(np.log(0.1), np.log(1.0), n)
+    vg = optimize.make_value_and_grad(cfgs, cc, gains, "reverse")
+    for i in range(n):
+        (val, _), grad = vg({name: jnp.asarray(v[i]) for name, v in draws.items()}, probs)
+        assert np.isfinite(float(val)), f"loss not finite at draw {i}"
+        for name, g in grad.items():
+            assert np.all(np.isfinite(np.asarray(g))), f"NaN gradient w.r.t. {name} at draw {i}"
 
 
 def test_cvar_is_mean_of_worst_fraction():
