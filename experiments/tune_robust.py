@@ -30,8 +30,8 @@ from tuning import optimize, training, uncertainty
 from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
-HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2",
-            "--seeds", "8", "--horizon", "25", "--steps", "20", "--validate", "512"]
+HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
+            "--steps", "60", "--safety", "0.25", "--validate", "512"]
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 

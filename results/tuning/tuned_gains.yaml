@@ -1,6 +1,7 @@
-k: [1.133923888206482, 6.248929977416992, 14.4719820022583, 20.798097610473633, 1.1306812763214111, 2.2606189250946045]
-l: [1.0414392948150635, 20.77509880065918, 2.2617850303649902]
-Ld: [4.526268005371094, 4.512909889221191, 4.067132472991943, 3.5749847888946533, 4.522834777832031, 4.522670745849609]
+k: [1.4623061418533325, 6.029117584228516, 15.559703826904297, 17.64475440979004, 1.3348102569580078,
+  2.644331932067871]
+l: [1.0036355257034302, 21.446460723876953, 2.674865484237671]
+Ld: [5.58966064453125, 5.80741548538208, 3.9125096797943115, 4.039285182952881, 5.326549530029297, 5.332146167755127]
 a:
 - [1.0, 2.0]
 - [25.0, 10.0]
@@ -8,14 +9,15 @@ a:
 - [400.0, 40.0]
 - [1.0, 2.0]
 - [25.0, 10.0]
-eps: 0.26697295904159546
+eps: 0.2284652441740036
 provenance:
-  date: '2026-12-13T21:50:47+00:00'
+  date: '2026-12-14T01:03:54+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2]
   spec: /work/main/tuning/default_uncertainty.yaml
   vary: []
   init: paper
+  airframe: null
   seeds: 8
   seed: 0
   horizon: 25.0
@@ -29,7 +31,7 @@ provenance:
   w_u: 0.0
   w_psi: 1.0
   w_bound: 10.0
-  safety: 0.1
+  safety: 0.25
   max_tilt: 25.0
   w_tilt: 10.0
   max_chatter: 2.0
@@ -42,10 +44,10 @@ provenance:
   validate: 512
   train_flights: [1073741824, 1073741832]
   validation_flights: [0, 512]
-  steps: 20
-  best_step: 19
-  loss_start: 1.1502368450164795
-  loss_best: 0.838675856590271
+  steps: 60
+  best_step: 59
+  loss_start: 1.1506710052490234
+  loss_best: 0.6644831895828247
   uncertainty:
     scenario1: {m: 'uniform:10%', I: 'uniform:10%', Cd: 'uniform:20%', lam: 'uniform:0.5,0.8', t_fail: 'uniform:10,20.5',
       W6: 'uniform:10,30'}
@@ -58,15 +60,15 @@ provenance:
     objective: mean+cvar
     alpha: 0.25
     w_bound: 10.0
-    safety: 0.1
+    safety: 0.25
     max_tilt: 0.4363323129985824
     w_tilt: 10.0
     max_chatter: 2.0
     w_chatter: 10.0
     max_saturation: 0.02
     w_saturation: 10.0
-    smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.05}
-  wall_s: 413.6
+    smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
+  wall_s: 1127.9
   validation:
     scenario1:
       sat:
@@ -84,11 +86,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 6.741721693288127, p50: 6.540436064824462, p95: 10.2022023871541, p99: 11.590705113485452}
-          tilt_deg: {p95: 10.280195093154907, max: 16.620521545410156}
-          chatter: [0.0947853192265029, 0.15495543076394824, 0.01028329749351542]
-          sat_frac: {mean: 0.024973604187835008, max: 0.5261895060539246}
-          margin_min: [0.6754792928695679, 0.9322795867919922, 0.44351518154144287]
+          rms_late_mm: {mean: 4.752978807573527, p50: 4.639389226213098, p95: 7.198848784901201, p99: 9.026471897959707}
+          tilt_deg: {p95: 10.343378400802612, max: 16.703670501708984}
+          chatter: [0.0920663411161513, 0.1528922772995429, 0.010645238642609911]
+          sat_frac: {mean: 0.024853339873516234, max: 0.5241903066635132}
+          margin_min: [0.6594201326370239, 1.2645988464355469, 0.8485609292984009]
           bounds_hold: 1.0
       tanh:
         paper:
@@ -105,11 +107,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 6.809039459767519, p50: 6.590712815523148, p95: 10.428387904539704, p99: 11.713822502642868}
-          tilt_deg: {p95: 10.278052520751952, max: 16.61946678161621}
-          chatter: [0.09251330119150225, 0.15674841443978949, 0.010385193132606219]
-          sat_frac: {mean: 0.024957204615930095, max: 0.5217912793159485}
-          margin_min: [0.6745086908340454, 1.05108642578125, 0.46440112590789795]
+          rms_late_mm: {mean: 4.7880562347017985, p50: 4.672162001952529, p95: 7.245347299613058, p99: 9.079895624890922}
+          tilt_deg: {p95: 10.341844177246093, max: 16.701988220214844}
+          chatter: [0.08950214937794954, 0.1552089633551077, 0.0108142361168575]
+          sat_frac: {mean: 0.02486114930070471, max: 0.5213914513587952}
+          margin_min: [0.658200740814209, 1.4316482543945312, 0.8732657432556152]
           bounds_hold: 1.0
     scenario2:
       sat:
@@ -127,11 +129,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 411.63031867472455, p50: 411.5646779537201, p95: 413.07330429553986, p99: 413.1643983721733}
-          tilt_deg: {p95: 6.27882399559021, max: 6.3544535636901855}
-          chatter: [0.06546820816220134, 0.0678491547369049, 0.003261986083998636]
+          rms_late_mm: {mean: 408.29370031133294, p50: 408.2539975643158, p95: 409.1606482863426, p99: 409.2181146144867}
+          tilt_deg: {p95: 6.555958366394043, max: 6.618950366973877}
+          chatter: [0.06550999730825424, 0.0676463750169205, 0.003467607962193142]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [0.9816010594367981, 19.31377601623535, 2.1765499114990234]
+          margin_min: [0.9478417038917542, 19.67605972290039, 2.5821969509124756]
           bounds_hold: 1.0
       tanh:
         paper:
@@ -148,19 +150,19 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 411.63130360655487, p50: 411.5647226572037, p95: 413.0919933319092, p99: 413.1806868314743}
-          tilt_deg: {p95: 6.260206246376038, max: 6.336258888244629}
-          chatter: [0.06277783967016148, 0.06582638097097515, 0.0032236585034297605]
+          rms_late_mm: {mean: 408.293362299446, p50: 408.2537889480591, p95: 409.1724470257759, p99: 409.2271277308464}
+          tilt_deg: {p95: 6.524136042594909, max: 6.587576866149902}
+          chatter: [0.06174349983848515, 0.06472078080332722, 0.0034053541157845757]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [0.9823741316795349, 19.311113357543945, 2.175875663757324]
+          margin_min: [0.9488396644592285, 19.780075073242188, 2.5845189094543457]
           bounds_hold: 1.0
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario1: tilt': {passed: true, detail: 'max 16.62 deg, limit 25'}
-    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.47x, 1.14x, 1.02x the paper''s, limit 2x'}
+    'scenario1: tilt': {passed: true, detail: 'max 16.70 deg, limit 25'}
+    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.43x, 1.12x, 1.05x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario2: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario2: tilt': {passed: true, detail: 'max 6.35 deg, limit 25'}
-    'scenario2: chattering': {passed: true, detail: 'U2..U4 1.96x, 1.94x, 1.14x the paper''s, limit 2x'}
+    'scenario2: tilt': {passed: true, detail: 'max 6.62 deg, limit 25'}
+    'scenario2: chattering': {passed: true, detail: 'U2..U4 1.97x, 1.93x, 1.21x the paper''s, limit 2x'}
     'scenario2: bounds': {passed: true, detail: hold on 100.00 % of flights}
   gate_passed: true
