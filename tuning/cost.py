@@ -50,7 +50,7 @@ class CostConfig:
     objective: str = "mean+cvar"  # over flights: "mean", "cvar" or "mean+cvar" (their average)
     alpha: float = 0.25  # CVaR fraction (worst α of the flights)
     w_bound: float = 10.0  # weight of the bound-condition penalty
-    safety: float = 0.1  # δ: required relative margin of each bound condition
+    safety: float = 0.25  # δ: required relative margin of each bound condition (docs/tuning.md)
     max_tilt: float = math.radians(25.0)  # limit of every flight's max |φ|, |θ| [rad]
     w_tilt: float = 10.0
     max_chatter: float = 2.0  # limit of the mean chattering, × the paper gains' on the same flights

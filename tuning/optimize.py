@@ -147,7 +147,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--w-u", type=float, default=0.0, help="control-effort weight")
     p.add_argument("--w-psi", type=float, default=1.0, help="heading-error weight [m²/rad²]")
     p.add_argument("--w-bound", type=float, default=10.0, help="bound-condition penalty weight")
-    p.add_argument("--safety", type=float, default=0.1, help="required relative bound margin δ")
+    p.add_argument("--safety", type=float, default=0.25, help="required relative bound margin δ")
     p.add_argument("--max-tilt", type=float, default=25.0,
                    help="limit of max |roll|, |pitch| [deg]")
     p.add_argument("--w-tilt", type=float, default=10.0, help="tilt penalty weight")
