@@ -116,6 +116,7 @@ def gains_table(paper: Gains, tuned: Gains) -> str:
 
 # ----------------------------------------------------------------------------- CLI
 def parse_args(argv=None) -> argparse.Namespace:
+    cc = cost.CostConfig()  # the cost flags' defaults are the cost's own
     p = argparse.ArgumentParser(prog="python -m tuning.optimize", description=__doc__,
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--scenario", action="append", default=None,
@@ -141,24 +142,28 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="optax first-order method (with --lr, --clip), or lbfgs (zoom line search) "
                         "or lm (Levenberg-Marquardt): tuning.curvature")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
-    p.add_argument("--objective", default="mean+cvar", choices=cost.OBJECTIVES,
+    p.add_argument("--objective", default=cc.objective, choices=cost.OBJECTIVES,
                    help="over flights: mean, CVaR of the worst --alpha, or their average")
-    p.add_argument("--alpha", type=float, default=0.25, help="CVaR tail fraction, in (0, 1]")
-    p.add_argument("--w-u", type=float, default=0.0, help="control-effort weight")
-    p.add_argument("--w-psi", type=float, default=1.0, help="heading-error weight [m²/rad²]")
-    p.add_argument("--w-bound", type=float, default=10.0, help="bound-condition penalty weight")
-    p.add_argument("--safety", type=float, default=0.25, help="required relative bound margin δ")
-    p.add_argument("--max-tilt", type=float, default=25.0,
+    p.add_argument("--alpha", type=float, default=cc.alpha, help="CVaR tail fraction, in (0, 1]")
+    p.add_argument("--w-u", type=float, default=cc.w_u, help="control-effort weight")
+    p.add_argument("--w-psi", type=float, default=cc.w_psi, help="heading-error weight [m²/rad²]")
+    p.add_argument("--w-bound", type=float, default=cc.w_bound,
+                   help="bound-condition penalty weight")
+    p.add_argument("--safety", type=float, default=cc.safety,
+                   help="required relative bound margin δ")
+    p.add_argument("--max-tilt", type=float, default=math.degrees(cc.max_tilt),
                    help="limit of max |roll|, |pitch| [deg]")
-    p.add_argument("--w-tilt", type=float, default=10.0, help="tilt penalty weight")
-    p.add_argument("--max-chatter", type=float, default=2.0,
+    p.add_argument("--w-tilt", type=float, default=cc.w_tilt, help="tilt penalty weight")
+    p.add_argument("--max-chatter", type=float, default=cc.max_chatter,
                    help="limit of chattering (TV/s of U2..U4), x the paper gains' on the same "
                         "flights")
-    p.add_argument("--w-chatter", type=float, default=10.0, help="chattering penalty weight")
-    p.add_argument("--max-saturation", type=float, default=0.02,
+    p.add_argument("--w-chatter", type=float, default=cc.w_chatter,
+                   help="chattering penalty weight")
+    p.add_argument("--max-saturation", type=float, default=cc.max_saturation,
                    help="limit of the mean fraction of time a rotor is saturated, above the "
                         "paper gains' on the same flights (motor limits on)")
-    p.add_argument("--w-saturation", type=float, default=10.0, help="saturation penalty weight")
+    p.add_argument("--w-saturation", type=float, default=cc.w_saturation,
+                   help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
     p.add_argument("--mode", default="reverse", choices=("reverse", "forward"),
                    help="gradient: reverse mode (checkpointed) or forward mode (jacfwd)")
