@@ -58,7 +58,10 @@ def _run(method, theta, steps):
 def test_quadratic_converges_to_the_normal_equations(name):
     obj = Quadratic()
     method = {"lbfgs": curvature.lbfgs, "lm": curvature.lm}[name](obj, None, None)
+    step = {"lbfgs": curvature._lbfgs_step, "lm": curvature._lm_step}[name]
+    compiled = step._cache_size()
     tree, meta = _run(method, {"x": jnp.zeros(3)}, 12)
+    assert step._cache_size() - compiled <= 1  # the first state has the types the step returns
     np.testing.assert_allclose(tree[2]["x"], X_LSQ, atol=1e-6)
     f_min = float(np.sum((A @ X_LSQ - B) ** 2))
     assert meta["best"]["loss"] == pytest.approx(f_min, abs=1e-9)
