@@ -230,3 +230,24 @@ def test_the_command_line_exits_2_on_a_malformed_gains_file(tmp_path):
                           text=True, timeout=120)
     assert proc.returncode == 2
     assert proc.stderr.strip().splitlines() == [f"error: {path}: not valid YAML at line 2"]
+
+
+def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
+    """Scaling H3's ω_n by 2 keeps its damping: (ω², 2ζω) = (64, 16) → (256, 32); the xy chain
+    H2–H4 scales three rows; `l4` (eq 65) is l[1]; every variant changes exactly one thing."""
+    from experiments import sensitivity
+
+    g = paper_gains()
+    v = sensitivity.variants(g, 2.0)
+    a0 = np.asarray(g.a)
+    np.testing.assert_allclose(v["H3 w_n x2"].a[2], [256.0, 32.0])
+    np.testing.assert_allclose(np.delete(v["H3 w_n x2"].a, 2, axis=0), np.delete(a0, 2, axis=0))
+    np.testing.assert_allclose(v["H2-H4 w_n x2"].a[1:4], a0[1:4] * [4.0, 2.0])
+    np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
+    assert v["l4 x2"].l[1] == 2 * g.l[1] and v["eps x2"].eps == 2 * g.eps
+    for name, changed in v.items():
+        if changed is None or name == "as given":
+            continue
+        diff = [f for f in ("k", "l", "Ld", "a", "eps")
+                if not np.allclose(getattr(changed, f), getattr(g, f))]
+        assert len(diff) == 1, (name, diff)

@@ -1,0 +1,120 @@
+"""Which gain limits the tracking? One-at-a-time scaling of a gains set, flown on sweep flights.
+
+    python -m experiments.sensitivity [--gains FILE] [--factor 1.5] [--seeds 16] [--horizon 50]
+
+Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
+`--factor`: each k_i, l_i, L_d,i, ε, and the natural frequency ω_n of each command filter H1…H6
+(a = (ω_n², 2ζω_n) scaled by (f², f): same damping), plus the three filters of the horizontal
+chain H2–H4 together. Every variant flies the same `--seeds` flights of scenario 1 (the sweep's
+draws of the default spec, `--horizon` s, sat law) and of scenario 2 (rotor lag 10–40 rad/s),
+through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the paper's gains on
+the same flights: scenario 1's late RMS position error (mean, p99, horizontal part), the largest
+chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out` (markdown).
+
+A local map, not an optimizer: it shows where the loop's bandwidth is bounded (a variant that
+diverges or chatters marks a cliff) and which way a tuner has room to go.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from dobjax import paper_gains, scenarios
+from dobjax.params import Gains
+from tuning import montecarlo, training, uncertainty
+from tuning.flight_metrics import CHATTER_COLS
+from tuning.gains_io import resolve_gains
+from tuning.io import cli_errors, write_atomic
+
+SETTLE = 10.0  # late window [s], as the sweep's
+
+
+def scaled(g: Gains, field: str, index, f: float) -> Gains:
+    """`g` with `field`[index] scaled by f; for the filters ("a", rows) each row's ω_n (a → (f² a₀,
+    f a₁): same damping)."""
+    if field == "eps":
+        return g._replace(eps=g.eps * f)
+    v = np.array(getattr(g, field), dtype=float)
+    v[index] *= (f * f, f) if field == "a" else f
+    return g._replace(**{field: v})
+
+
+def variants(g: Gains, f: float) -> dict:
+    """{name: gains}: the paper's (None: taken per scenario), `g`, and each one-gain change."""
+    which = ([(f"k{i + 1}", "k", i) for i in range(6)]
+             + [(f"l{2 * i + 2}", "l", i) for i in range(3)]  # l2, l4, l6 of eqs 49, 65, 80
+             + [(f"Ld{i + 1}", "Ld", i) for i in range(6)] + [("eps", "eps", None)]
+             + [(f"H{i + 1} w_n", "a", slice(i, i + 1)) for i in range(6)]
+             + [("H2-H4 w_n", "a", slice(1, 4))])
+    return {"paper": None, "as given": g} | {f"{n} x{f:g}": scaled(g, field, idx, f)
+                                             for n, field, idx in which}
+
+
+def fly(name: str, gains_sets: dict, seeds: int, horizon: float) -> dict:
+    """{variant: per-flight metrics} of `seeds` sweep flights of scenario `name` (sat law)."""
+    cfg, nominal, paper = scenarios.get(name, horizon=horizon, disc="sat")
+    spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
+    sets = {k: (paper if v is None else v) for k, v in gains_sets.items()}
+    return montecarlo.run(cfg, nominal, sets, spec, seeds,
+                          settle=training.late_window(cfg, SETTLE)).metrics
+
+
+def _healthy(m: dict, col: str) -> np.ndarray:
+    return np.asarray(m[col])[~np.asarray(m["diverged"], bool)]
+
+
+def row(name: str, s1: dict, s2: dict) -> dict:
+    """Ratios to the paper's gains (the "paper" entry) on the same flights."""
+    def rel(m, col, q):
+        x = _healthy(m[name], col)
+        return q(x) / q(_healthy(m["paper"], col)) if x.size else float("nan")
+
+    p99 = lambda x: np.percentile(x, 99)  # noqa: E731
+    return dict(rms_mean=rel(s1, "rms_pos_m", np.mean), rms_p99=rel(s1, "rms_pos_m", p99),
+                rms_xy=rel(s1, "rms_xy_m", np.mean),
+                chatter_s1=max(rel(s1, c, np.mean) for c in CHATTER_COLS),
+                chatter_s2=max(rel(s2, c, np.mean) for c in CHATTER_COLS),
+                diverged=int(np.sum(s1[name]["diverged"]) + np.sum(s2[name]["diverged"])))
+
+
+def table(rows: dict) -> str:
+    out = ["| variant | late RMS mean | late RMS p99 | horizontal RMS | chatter s1 | chatter s2 "
+           "| diverged |", "|---|---|---|---|---|---|---|"]
+    out += [f"| {k} | {r['rms_mean']:.3f} | {r['rms_p99']:.3f} | {r['rms_xy']:.3f} | "
+            f"{r['chatter_s1']:.2f} | {r['chatter_s2']:.2f} | {r['diverged']} |"
+            for k, r in rows.items()]
+    return "\n".join(out)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m experiments.sensitivity",
+                                 description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--gains", default="results/tuning/tuned_gains.yaml",
+                    help="'paper' or a gains YAML file")
+    ap.add_argument("--factor", type=float, default=1.5, help="scale of each variant")
+    ap.add_argument("--seeds", type=int, default=16, help="flights per scenario")
+    ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s]")
+    ap.add_argument("--out", default="results/sensitivity.md", help="markdown table")
+    args = ap.parse_args(argv)
+    if not (args.factor > 0 and np.isfinite(args.factor)) or args.seeds < 1:
+        raise ValueError("--factor must be positive and finite, --seeds at least 1")
+    gains = resolve_gains(args.gains, paper_gains())
+    sets = variants(gains, args.factor)
+    m1 = fly("scenario1", sets, args.seeds, args.horizon)
+    m2 = fly("scenario2", sets, args.seeds, args.horizon)
+    command = " ".join(["python -m experiments.sensitivity", *(sys.argv[1:] if argv is None
+                                                                else argv)])
+    text = (f"`{command}`\n\nAround {args.gains}; ratios to the paper's gains on the same "
+            f"{args.seeds} flights per scenario ({args.horizon:g} s, sat law).\n\n"
+            + table({k: row(k, m1, m2) for k in sets if k != "paper"}) + "\n")
+    write_atomic(args.out, text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli_errors(main))
