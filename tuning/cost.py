@@ -18,7 +18,8 @@ over the flights that did not diverge — a diverged flight is priced by the cap
 - bound conditions (49, 65, 80): relative margin 1 − smoothmax‖h_j e_j‖ / l_j ≥ δ, the max over
   every training flight of the problem;
 - max tilt ≤ max_tilt on every flight (log-sum-exp over time);
-- chattering: the flights' mean total variation per second of U2…U4 ≤ max_chatter × the paper's;
+- chattering: the flights' mean total variation per second of U2…U4 ≤ (1 − chatter_margin) ×
+  max_chatter × the paper's (the gate allows max_chatter: its flights are not the training ones);
 - with motor limits on, the flights' mean fraction of time a rotor is saturated ≤ the paper's on
   the same flights + max_saturation (with thrust-to-weight 2 a 50 % rotor loss pins the front rotor
   near its limit whatever the gains: only the saturation the gains add is theirs to answer for).
@@ -54,10 +55,16 @@ class CostConfig:
     max_tilt: float = math.radians(25.0)  # limit of every flight's max |φ|, |θ| [rad]
     w_tilt: float = 10.0
     max_chatter: float = 2.0  # limit of the mean chattering, × the paper gains' on the same flights
+    chatter_margin: float = 0.1  # training aims at (1 − this) × max_chatter (docs/tuning.md)
     w_chatter: float = 10.0
     max_saturation: float = 0.02  # limit of the saturated time, above the paper gains' (fraction)
     w_saturation: float = 10.0
     smoothing: metrics.Smoothing = metrics.Smoothing()
+
+    @property
+    def chatter_limit(self) -> float:
+        """The chattering ratio the training penalty allows (the gate allows max_chatter)."""
+        return (1.0 - self.chatter_margin) * self.max_chatter
 
 
 class Reference(NamedTuple):
@@ -150,7 +157,7 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
         bound=(0.0 if cfg.controller == "baseline"
                else cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2)),
         tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
-        chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.max_chatter * prob.ref.chatter)),
+        chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.chatter_limit * prob.ref.chatter)),
         saturation=(cc.w_saturation * hinge(healthy_mean(metrics.smooth_saturation(stats)),
                                             prob.ref.saturation + cc.max_saturation)
                     if getattr(cfg, "actuator_limits", False) else 0.0),

@@ -198,7 +198,7 @@ def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
         _safe_sqrt(flight_weights(cc, J) * J),
         jnp.sqrt(cc.w_tilt / B) * over(metrics.smooth_tilt(stats, sm), cc.max_tilt),
         jnp.sqrt(cc.w_chatter) * over(jnp.mean(cost.chatter(cfg, stats), axis=0),
-                                      cc.max_chatter * prob.ref.chatter),
+                                      cc.chatter_limit * prob.ref.chatter),
     ]
     if cfg.controller != "baseline":
         parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))

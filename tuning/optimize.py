@@ -158,6 +158,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--max-chatter", type=float, default=cc.max_chatter,
                    help="limit of chattering (TV/s of U2..U4), x the paper gains' on the same "
                         "flights")
+    p.add_argument("--chatter-margin", type=float, default=cc.chatter_margin,
+                   help="training penalises chattering above (1 - this) x --max-chatter; the gate "
+                        "checks --max-chatter")
     p.add_argument("--w-chatter", type=float, default=cc.w_chatter,
                    help="chattering penalty weight")
     p.add_argument("--max-saturation", type=float, default=cc.max_saturation,
@@ -191,15 +194,17 @@ def check_args(args) -> None:
         v = getattr(args, name)
         if not (math.isfinite(v) and v > 0):
             raise ValueError(f"{flag(name)} must be a positive finite number, got {v}")
-    for name in ("w_u", "w_psi", "w_bound", "safety", "w_tilt", "w_chatter", "w_saturation",
-                 "settle"):
+    for name in ("w_u", "w_psi", "w_bound", "safety", "w_tilt", "chatter_margin", "w_chatter",
+                 "w_saturation", "settle"):
         v = getattr(args, name)
         if not (math.isfinite(v) and v >= 0):
             raise ValueError(f"{flag(name)} must be a non-negative finite number, got {v}")
     if not (0 < args.alpha <= 1):
         raise ValueError(f"--alpha must be in (0, 1], got {args.alpha}")
-    if not args.safety < 1:
-        raise ValueError(f"--safety must be below 1 (a relative margin), got {args.safety}")
+    for name in ("safety", "chatter_margin"):
+        if not getattr(args, name) < 1:
+            raise ValueError(f"{flag(name)} must be below 1 (a relative margin), got "
+                             f"{getattr(args, name)}")
     if args.seed < 0:
         raise ValueError(f"--seed must be non-negative, got {args.seed}")
     if args.validate >= training.TRAIN_OFFSET:
@@ -252,8 +257,8 @@ def descent_step(tree, meta: dict, vg, update, problems):
 
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
             "dt", "lr", "optimizer", "clip", "objective", "alpha", "w_u", "w_psi", "w_bound",
-            "safety", "max_tilt", "w_tilt", "max_chatter", "w_chatter", "max_saturation",
-            "w_saturation", "tune_filters", "mode")
+            "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
+            "max_saturation", "w_saturation", "tune_filters", "mode")
 
 
 def run_id(args) -> dict:
@@ -266,8 +271,8 @@ def cost_config(args) -> cost.CostConfig:
         w_psi=args.w_psi, w_u=args.w_u, objective=args.objective, alpha=args.alpha,
         w_bound=args.w_bound, safety=args.safety,
         max_tilt=math.radians(args.max_tilt), w_tilt=args.w_tilt, max_chatter=args.max_chatter,
-        w_chatter=args.w_chatter, max_saturation=args.max_saturation,
-        w_saturation=args.w_saturation)
+        chatter_margin=args.chatter_margin, w_chatter=args.w_chatter,
+        max_saturation=args.max_saturation, w_saturation=args.w_saturation)
 
 
 def setup(args):
