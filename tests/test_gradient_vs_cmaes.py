@@ -64,9 +64,9 @@ def _f(x):
 class Descent(runners.Run):
     """A stand-in gradient run: a fixed charge per step, steepest descent on the quadratic."""
 
-    def __init__(self, name, charge):
-        super().__init__(name, np.zeros(3))
-        self.x, self.next_cost = np.zeros(3), charge
+    def __init__(self, name, charge, x0=np.zeros(3)):
+        super().__init__(name, np.asarray(x0))
+        self.x, self.next_cost = np.array(x0, dtype=float), charge
 
     def step(self, timer):
         t0 = timer()
@@ -122,6 +122,34 @@ def test_race_budget_interleaving_and_uncharged_evaluations():
     assert sum(np.array_equal(x, np.zeros(3)) for x in seen) == 1  # x0 evaluated once for all
 
 
+def test_handoff_polishes_from_the_first_runs_best_point():
+    """CMA-ES (λ = 4, 1 flight-s per point) while its next generation fits 20 flight-s, then
+    steepest descent (5 per step) from CMA-ES's best point; the race's budget holds for the
+    whole, and the incumbent only improves."""
+    p = types.SimpleNamespace(x0=np.zeros(3), forward_flight_s=1.0)
+    pop = lambda X: jnp.asarray([_f(x) for x in np.asarray(X)])  # noqa: E731
+    starts = []
+
+    def then(x):
+        starts.append(np.array(x))
+        return Descent("gd", 5.0, x)
+
+    h = runners.HandoffRun("cma then gd", runners.CMARun("", p, pop, _f, 0, 0.3, 4), then, 20.0)
+    runners.race([h], 60.0, lambda x: dict(loss=_f(x)), 10.0)
+    stages = [t["stage"] for t in h.trace]
+    n_first = stages.count("first")
+    assert stages == ["first"] * n_first + ["then"] * (len(stages) - n_first)
+    assert [t["charge"] for t in h.trace[:n_first]] == [1.0] + [4.0] * (n_first - 1)
+    assert sum(t["charge"] for t in h.trace[:n_first]) <= 20.0 < \
+        sum(t["charge"] for t in h.trace[:n_first]) + 4.0  # handed off when λ no longer fit
+    assert all(t["charge"] == 5.0 for t in h.trace[n_first:])
+    assert h.spent == pytest.approx(sum(t["charge"] for t in h.trace)) and h.spent <= 60.0
+    np.testing.assert_array_equal(starts[0], h.first.best_x)  # polish starts at CMA's best
+    best = [t["best_loss"] for t in h.trace]
+    assert all(b1 <= b0 for b0, b1 in zip(best, best[1:]))
+    assert h.best_loss < h.first.best_loss and h.done is False
+
+
 def test_cma_runs_have_their_own_reproducible_streams():
     p = types.SimpleNamespace(x0=np.zeros(3), forward_flight_s=1.0)
     state = np.random.get_state()[1].copy()
@@ -171,7 +199,7 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
     doc = json.loads((out / "results.json").read_text())
     part = doc["parts"]["16 variables"]
     assert set(part["runs"]) == {"Adam (lr 0.05)", "L-BFGS", "Levenberg-Marquardt",
-                                 "CMA-ES seed 0"}
+                                 "CMA-ES seed 0", "CMA-ES seed 0 then Adam"}
     paper = part["paper"]["loss"]
     for name, run in part["runs"].items():
         assert run["steps"] >= 1

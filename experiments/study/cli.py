@@ -7,7 +7,8 @@ on the robust problem (`problem`), in one process:
    at pycma's default λ, and the middle σ0 at 2λ, each for `--pre-budget` flight-s, seed 0; the
    lowest training loss picks σ0 and the λ factor for every size;
 3. the race at `--budget` flight-s per run: Adam (the tuner's default, lr 0.05), L-BFGS and LM
-   (deterministic given the flights: one run each) and CMA-ES with `--repeats` seeds;
+   (deterministic given the flights: one run each), CMA-ES with `--repeats` seeds, and each
+   CMA-ES seed handing over to Adam after `--handoff` of the budget (`cma+adam`);
 4. the judge: each run's final incumbent flies the validation gate (`tuning.gate.fly`, the sat and
    tanh laws, the held-out flights), and the diagnostics (conditioning of JᵀJ at the start and at
    the best point found, the gradient's spread over flight draws).
@@ -30,11 +31,11 @@ import numpy as np
 
 import experiments as ex
 from experiments.study import budget, diagnostics, problem, report
-from experiments.study.runners import CMARun, TunerRun, race
+from experiments.study.runners import CMARun, HandoffRun, TunerRun, race
 from tuning import curvature, gate, optimize
 from tuning.io import write_atomic
 
-METHODS = ("adam", "lbfgs", "lm", "cma")
+METHODS = ("adam", "lbfgs", "lm", "cma", "cma+adam")
 NAMES = {"adam": "Adam (lr 0.05)", "lbfgs": "L-BFGS", "lm": "Levenberg-Marquardt"}
 
 
@@ -54,6 +55,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
     ap.add_argument("--budget", type=float, default=38400.0, help="budget per run [flight-s]")
     ap.add_argument("--repeats", type=int, default=3, help="CMA-ES seeds 0..N-1")
+    ap.add_argument("--handoff", type=float, default=0.5,
+                    help="cma+adam: fraction of the budget CMA-ES spends before Adam takes over")
     ap.add_argument("--sigma0", type=float, default=None,
                     help="CMA-ES σ0 (log space); default: chosen by the pre-study")
     ap.add_argument("--pre-sigma", type=float, nargs="+", default=[0.1, 0.3, 0.6])
@@ -71,6 +74,8 @@ def parse_args(argv=None) -> argparse.Namespace:
         v = getattr(args, name)
         if not (math.isfinite(v) and v > 0):
             raise ValueError(f"--{name.replace('_', '-')} must be a positive finite number")
+    if not 0 < args.handoff < 1:
+        raise ValueError("--handoff must be in (0, 1)")
     if args.sigma0 is not None and not args.sigma0 > 0:
         raise ValueError("--sigma0 must be positive")
     return args
@@ -171,6 +176,12 @@ def run_size(args, n_vars: int, cma_choice) -> dict:
             if m in args.methods]
     if "cma" in args.methods:
         runs += [CMARun(f"CMA-ES seed {s}", p, fns.population, single, s, sigma0, lam)
+                 for s in range(args.repeats)]
+    if "cma+adam" in args.methods:
+        runs += [HandoffRun(f"CMA-ES seed {s} then Adam",
+                            CMARun("", p, fns.population, single, s, sigma0, lam),
+                            lambda x: TunerRun("", p, "adam", rho["rho"], x0=x),
+                            args.handoff * args.budget)
                  for s in range(args.repeats)]
 
     def progress(r):

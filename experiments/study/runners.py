@@ -130,6 +130,32 @@ class CMARun(Run):
         self.done = bool(self.es.stop())
 
 
+class HandoffRun(Run):
+    """`first` (e.g. CMA-ES) until its next step would pass `switch` flight-s, then
+    `then(best x of first)` (e.g. the tuner's Adam) from there: a global search, then a gradient
+    polish. Charges, wall time and the incumbent carry over; the incumbent is the better of the
+    two runs' best points."""
+
+    def __init__(self, name, first: Run, then, switch: float):
+        super().__init__(name, first.x0)
+        self.first, self.then, self.switch, self.second = first, then, switch, None
+        self.next_cost = first.next_cost
+
+    def step(self, timer=time.perf_counter) -> None:
+        if self.second is None and (self.first.done
+                                    or self.first.spent + self.first.next_cost > self.switch):
+            self.second = self.then(self.first.best_x)
+        run = self.first if self.second is None else self.second
+        spent, wall = run.spent, run.wall
+        run.step(timer)
+        if run.best_loss < self.best_loss:
+            self.best_loss, self.best_x = run.best_loss, np.array(run.best_x)
+        self._record(run.spent - spent, run.wall - wall, run.trace[-1]["loss"] or math.nan,
+                     stage="first" if run is self.first else "then")
+        self.next_cost = run.next_cost
+        self.done = self.second is not None and self.second.done
+
+
 def race(runs, total: float, evaluate, eval_every: float, timer=time.perf_counter,
          progress=None) -> None:
     """Step the run with the least budget spent while its next step fits `total`; a held-out
