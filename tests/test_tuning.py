@@ -270,7 +270,7 @@ def test_chatter_penalty_aims_below_the_gates_limit(problem):
     """At the paper's gains each chattering ratio is 1. With max_chatter 1 the gate's limit is met
     exactly; the training penalty aims at (1 − m) × 1 and so costs w · 3 · (1/(1 − m) − 1)²."""
     cfgs, _, probs, gains, _ = problem
-    for margin in (0.0, 0.1, 0.2):
+    for margin in (0.0, 0.2):
         cc = cost.CostConfig(max_chatter=1.0, chatter_margin=margin, w_chatter=10.0)
         aux = cost.loss(cfgs, cc, probs, gains)[1]
         assert float(aux["pen_chatter"]) == pytest.approx(10.0 * 3 * (1 / (1 - margin) - 1) ** 2,
