@@ -77,11 +77,25 @@ def test_tuner_takes_an_airframe_file_and_records_it(tmp_path):
     the gains file says so."""
     out = tmp_path / "f.yaml"
     frame = Path(__file__).parents[1] / "airframes" / "small_quad_1kg.yaml"
-    rc = optimize.main(_argv(out, 1, "--airframe", str(frame)))
+    rc = optimize.main(_argv(out, 1, "--airframe", str(frame), "--gate-scenario", "scenario2"))
     written = out if rc == 0 else tmp_path / "f.rejected.yaml"
     prov = yaml.safe_load(written.read_text())["provenance"]
     assert prov["airframe"]["params"]["m"] == 1.0
     assert prov["validation"]["scenario1"]["sat"]["paper"]["flights"] == 4
+    # scenario 2 is flown by the gate but not trained on: only its divergence is checked
+    assert prov["gate_scenario"] == ["scenario2"] and prov["scenario"] == ["scenario1"]
+    assert prov["validation"]["scenario2"]["sat"]["tuned"]["flights"] == 4
+    assert [k for k in prov["gate"] if k.startswith("scenario2")] == ["scenario2: divergence"]
+    assert len([k for k in prov["gate"] if k.startswith("scenario1")]) == 4
+    assert list(prov["uncertainty"]) == ["scenario1", "scenario2"]
+
+
+@pytest.mark.parametrize("extra", [["--gate-scenario", "scenario1"],
+                                   ["--gate-scenario", "scenario2", "--gate-scenario", "scenario2"],
+                                   ["--gate-scenario", "scenario9"]])
+def test_bad_gate_scenario_is_refused_before_flying(extra, tmp_path):
+    with pytest.raises(ValueError, match="gate-scenario|unknown scenario"):
+        optimize.main(_argv(tmp_path / "x.yaml", 1, *extra))
 
 
 def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, capsys):

@@ -123,6 +123,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--scenario", action="append", default=None,
                    help="scenario to train and validate on; repeat for several "
                         "(default: scenario1)")
+    p.add_argument("--gate-scenario", action="append", default=[], metavar="SCENARIO",
+                   help="a scenario not trained on that the gate also flies: the tuned gains "
+                        "must diverge there no more often than the paper's (repeatable)")
     p.add_argument("--spec", default=str(uncertainty.DEFAULT_SPEC), help="uncertainty spec YAML")
     p.add_argument("--vary", action="append", default=[], metavar="NAME=KIND:VALUE",
                    help="override one spec entry (as in tuning.sweep)")
@@ -212,6 +215,10 @@ def check_args(args) -> None:
                          f"start there)")
     if len(set(args.scenario)) != len(args.scenario):
         raise ValueError(f"--scenario given twice: {args.scenario}")
+    both = sorted(set(args.scenario) & set(args.gate_scenario))
+    if both or len(set(args.gate_scenario)) != len(args.gate_scenario):
+        raise ValueError(f"--gate-scenario given twice or also trained on: "
+                         f"{both or args.gate_scenario}")
     if args.init != "paper" and not Path(args.init).is_file():
         raise ValueError(f"--init {args.init}: no such gains file")
     out = Path(args.out)
@@ -284,13 +291,14 @@ def setup(args):
         raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
     frame = airframe.overrides(args.airframe)
     scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame)
-            for name in args.scenario}
+            for name in args.scenario + args.gate_scenario}
     base = resolve_gains(args.init, paper)
     for cfg, nominal, _, _ in scen.values():
         validate(cfg, nominal, base)
+    trained = [scen[name] for name in args.scenario]
     problems = tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, args.seeds,
-                                      paper) for cfg, nominal, spec, settle in scen.values())
-    cfgs = tuple(cfg for cfg, _, _, _ in scen.values())
+                                      paper) for cfg, nominal, spec, settle in trained)
+    cfgs = tuple(cfg for cfg, _, _, _ in trained)
     return scen, cc, cfgs, problems, paper, base
 
 
@@ -335,14 +343,17 @@ def tune(args, cfgs, cc, problems, base):
 
 
 def validation(args, scen, paper, tuned, cc):
-    """Gate report {scenario: {law: {paper, tuned}}} and the checks of every scenario."""
+    """Gate report {scenario: {law: {paper, tuned}}} and the checks of every scenario: all of
+    them where the gains were trained, divergence only on a `--gate-scenario`."""
     report, checks = {}, []
     for name, (cfg, nominal, spec, settle) in scen.items():
         report[name] = gate.fly(cfg, nominal, spec, paper, tuned, args.validate, args.seed, settle,
                                 progress=not args.no_progress)
-        checks += [(f"{name}: {c}", ok, d) for c, ok, d in gate.checks(
-            report[name], args.max_tilt, args.max_chatter, args.max_saturation,
-            getattr(cfg, "actuator_limits", False))]
+        found = gate.checks(report[name], args.max_tilt, args.max_chatter, args.max_saturation,
+                            getattr(cfg, "actuator_limits", False))
+        if name in args.gate_scenario:
+            found = [c for c in found if c[0] == "divergence"]
+        checks += [(f"{name}: {c}", ok, d) for c, ok, d in found]
     return report, checks
 
 
@@ -370,6 +381,7 @@ def main(argv=None) -> int:
     h0, hb = meta["history"][0], meta["history"][meta["best"]["step"]]
     provenance = dict(
         run_id(args), disc_trained="tanh", validate=args.validate,
+        gate_scenario=list(args.gate_scenario),
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],
         loss_start=h0["loss"], loss_best=hb["loss"],
