@@ -246,26 +246,6 @@ def test_descent_step_backs_off_from_a_worse_point():
     assert meta["scale"] == 0.25 and meta["best"]["loss"] == 0.5
 
 
-def test_descent_step_regrows_the_step_after_new_best_points():
-    """Refused (scale 1/2), then three new best points (×2^¼ each), one accepted but not best
-    (no growth), then enough new bests to reach the cap of 1. The steps taken are sgd's −0.1 times
-    the scale in force."""
-    import optax
-
-    opt = optax.sgd(0.1)
-    theta = {"k": jnp.zeros(1)}
-    tree = (theta, opt.init(theta), theta)
-    meta = dict(step=0, history=[], best=None, scale=1.0)
-    losses = [1.0, 2.0, 0.9, 0.8, 0.7, 0.75, 0.6, 0.5, 0.4]
-    vg = _fake_vg(losses)
-    for _ in losses:
-        tree, meta = optimize.descent_step(tree, meta, vg, opt.update, None)
-    g = 2 ** 0.25
-    assert [h["scale"] for h in meta["history"]] == pytest.approx(
-        [1, 1, 0.5, 0.5 * g, 0.5 * g**2, 0.5 * g**3, 0.5 * g**3, 1, 1])
-    assert meta["scale"] == 1.0
-
-
 def test_chatter_penalty_aims_below_the_gates_limit(problem):
     """At the paper's gains each chattering ratio is 1. With max_chatter 1 the gate's limit is met
     exactly; the training penalty aims at (1 − m) × 1 and so costs w · 3 · (1/(1 − m) − 1)²."""

@@ -34,7 +34,6 @@ from tuning.io import cli_errors, write_atomic
 OPTIMIZERS = {"adam": optax.adam, "adamw": optax.adamw, "sgd": optax.sgd, "lion": optax.lion}
 TUNED = ("k", "l", "Ld", "eps")
 REJECT = 0.1  # a step from a point whose loss is > 10 % above the best seen is refused
-GROW = 2 ** 0.25  # each new best point regrows the step length: four undo one halving, up to 1
 
 
 # ----------------------------------------------------------------------------- parametrisation
@@ -234,9 +233,7 @@ def descent_step(tree, meta: dict, vg, update, problems):
 
     A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
     and no more flights diverged there than at the best point; otherwise θ goes back to the best
-    point and the step length is halved (`scale`). A NaN gradient is never stepped on. Each new
-    best point regrows the step length by GROW, up to the full step: one bad step does not slow
-    the rest of the run (trust-region style).
+    point and the step length is halved (`scale`). A NaN gradient is never stepped on.
     """
     theta, opt_state, best_theta = tree
     (val, aux), grad = vg(theta, problems)
@@ -256,7 +253,6 @@ def descent_step(tree, meta: dict, vg, update, problems):
         return (best_theta, opt_state, best_theta), meta
     if best is None or val < best["loss"]:
         meta["best"], best_theta = dict(loss=val, n_div=n_div, step=meta["step"]), theta
-        meta["scale"] = min(1.0, meta["scale"] * GROW)
     updates, opt_state = update(grad, opt_state, theta)
     updates = jax.tree.map(lambda u: meta["scale"] * u, updates)
     return (optax.apply_updates(theta, updates), opt_state, best_theta), meta
