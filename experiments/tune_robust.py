@@ -31,7 +31,7 @@ from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
 HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
-            "--steps", "60", "--validate", "512"]
+            "--steps", "60", "--validate", "512", "--gate-scenario", "scenario3"]
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 
