@@ -55,7 +55,7 @@ class CostConfig:
     max_tilt: float = math.radians(25.0)  # limit of every flight's max |φ|, |θ| [rad]
     w_tilt: float = 10.0
     max_chatter: float = 2.0  # limit of the mean chattering, × the paper gains' on the same flights
-    chatter_margin: float = 0.1  # training aims at (1 − this) × max_chatter (docs/tuning.md)
+    chatter_margin: float = 0.0  # training aims at (1 − this) × max_chatter (docs/tuning.md)
     w_chatter: float = 10.0
     max_saturation: float = 0.02  # limit of the saturated time, above the paper gains' (fraction)
     w_saturation: float = 10.0
