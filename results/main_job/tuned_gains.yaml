@@ -11,7 +11,7 @@ a:
 - [25.0, 10.0]
 eps: 0.21203075349330902
 provenance:
-  date: '2026-12-14T01:45:17+00:00'
+  date: '2026-12-14T04:24:50+00:00'
   version: 0.1.0
   scenario: [scenario1]
   spec: /work/main/tuning/default_uncertainty.yaml
@@ -35,6 +35,7 @@ provenance:
   max_tilt: 25.0
   w_tilt: 10.0
   max_chatter: 2.0
+  chatter_margin: 0.0
   w_chatter: 10.0
   max_saturation: 0.02
   w_saturation: 10.0
@@ -42,6 +43,7 @@ provenance:
   mode: reverse
   disc_trained: tanh
   validate: 512
+  gate_scenario: []
   train_flights: [1073741824, 1073741832]
   validation_flights: [0, 512]
   steps: 20
@@ -63,11 +65,12 @@ provenance:
     max_tilt: 0.4363323129985824
     w_tilt: 10.0
     max_chatter: 2.0
+    chatter_margin: 0.0
     w_chatter: 10.0
     max_saturation: 0.02
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 282.1
+  wall_s: 205.1
   validation:
     scenario1:
       sat:
