@@ -150,7 +150,8 @@ class HandoffRun(Run):
         run.step(timer)
         if run.best_loss < self.best_loss:
             self.best_loss, self.best_x = run.best_loss, np.array(run.best_x)
-        self._record(run.spent - spent, run.wall - wall, run.trace[-1]["loss"] or math.nan,
+        loss = run.trace[-1]["loss"]  # None where not finite (strict JSON)
+        self._record(run.spent - spent, run.wall - wall, math.nan if loss is None else loss,
                      stage="first" if run is self.first else "then")
         self.next_cost = run.next_cost
         self.done = self.second is not None and self.second.done
