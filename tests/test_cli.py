@@ -53,6 +53,7 @@ CASES = [
     ("tuning.optimize", "--max-chatter nan", "--max-chatter must be a positive"),
     ("tuning.optimize", "--max-saturation -1", "--max-saturation must be a positive"),
     ("tuning.optimize", "--lr 0", "--lr must be a positive"),
+    ("tuning.optimize", "--regrow 0.5", "--regrow must be a finite number of at least 1"),
     ("tuning.optimize", "--horizon nan", "--horizon must be a positive"),
     ("tuning.optimize", "--seeds 0", "--seeds must be at least 1"),
     ("tuning.optimize", "--validate 0", "--validate must be at least 1"),

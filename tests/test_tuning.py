@@ -10,7 +10,7 @@ import pytest
 from dobjax import metrics, scenarios
 from dobjax.params import paper_gains
 from dobjax.sim import Trajectory
-from tuning import constraints, cost, optimize, training, uncertainty
+from tuning import constraints, cost, gate, optimize, training, uncertainty
 
 HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
 SETTLE = 0.5  # late window and failure onset (drawn in [0.5, 1.2] s) inside the flight
@@ -244,6 +244,44 @@ def test_descent_step_backs_off_from_a_worse_point():
     np.testing.assert_allclose(tree[2]["k"], [-0.1, -0.1])  # best point
     np.testing.assert_allclose(tree[0]["k"], [-0.1, -0.1])  # restarted from it
     assert meta["scale"] == 0.25 and meta["best"]["loss"] == 0.5
+
+
+def test_descent_step_regrows_the_step_after_new_best_points():
+    """grow = 2^¼: refused (scale ½), then three new best points (× 2^¼ each), one accepted but
+    not best (no growth), then new bests up to the cap of 1. With grow = 1 the halving stays."""
+    import optax
+
+    opt = optax.sgd(0.1)
+    losses = [1.0, 2.0, 0.9, 0.8, 0.7, 0.75, 0.6, 0.5, 0.4]
+    g = 2 ** 0.25
+    for grow, scales in ((g, [1, 1, 0.5, 0.5 * g, 0.5 * g**2, 0.5 * g**3, 0.5 * g**3, 1, 1]),
+                         (1.0, [1, 1] + [0.5] * 7)):
+        theta = {"k": jnp.zeros(1)}
+        tree = (theta, opt.init(theta), theta)
+        meta = dict(step=0, history=[], best=None, scale=1.0)
+        vg = _fake_vg(losses)
+        for _ in losses:
+            tree, meta = optimize.descent_step(tree, meta, vg, opt.update, None, grow)
+        assert [h["scale"] for h in meta["history"]] == pytest.approx(scales)
+
+
+def test_bound_conditions_are_not_penalised_under_sensor_noise():
+    """With l far below the DOB error every bound condition fails: scenario 1 pays the penalty
+    w · Σ (δ − r_j)² with r_j ≈ 1 − max‖h e‖ / l_j ≪ 0; scenario 3 (sensor noise) pays none, and
+    its gate has no bounds check, while scenario 1's has one."""
+    gains = paper_gains()._replace(l=np.full(3, 1e-3))
+    pens = {}
+    for name in ("scenario1", "scenario3"):
+        cfg, cc, prob = make_problem(name)
+        aux = cost.loss((cfg,), cc, (prob,), gains)[1]
+        pens[name] = float(aux["pen_bound"])
+        assert cost.bounds_apply(cfg) == (name == "scenario1")
+    assert pens["scenario1"] > 1e3 and pens["scenario3"] == 0.0
+    f = dict(flights=4, diverged=0, tilt_deg=dict(max=1.0), chatter=[1.0] * 3,
+             sat_frac=dict(mean=0.0), bounds_hold=0.5)
+    report = {"sat": {"paper": f, "tuned": f}}
+    names = [[c[0] for c in gate.checks(report, 25, 2, 0.02, True, b)] for b in (True, False)]
+    assert "bounds" in names[0] and "bounds" not in names[1]
 
 
 def test_chatter_penalty_aims_below_the_gates_limit(problem):

@@ -16,7 +16,7 @@ Over flights: the mean, the CVaR (mean of the worst α), or their average (defau
 Penalties (squared hinges, each on a smooth figure whose exact counterpart the reports print;
 over the flights that did not diverge — a diverged flight is priced by the cap — as in the gate):
 - bound conditions (49, 65, 80): relative margin 1 − smoothmax‖h_j e_j‖ / l_j ≥ δ, the max over
-  every training flight of the problem;
+  every training flight of the problem (where `bounds_apply`: not with sensor noise);
 - max tilt ≤ max_tilt on every flight (log-sum-exp over time);
 - chattering: the flights' mean total variation per second of U2…U4 ≤ (1 − chatter_margin) ×
   max_chatter × the paper's (the gate allows max_chatter: its flights are not the training ones);
@@ -83,6 +83,15 @@ class Problem(NamedTuple):
     keys: jnp.ndarray  # (B,) turbulence keys
     settle: jnp.ndarray  # () start of the late window of this scenario [s]
     ref: Reference  # the paper gains on these flights
+
+
+def bounds_apply(cfg: Config) -> bool:
+    """Whether the bound conditions (49, 65, 80) are penalised and gated in a scenario: not for
+    the baseline of ref. [32] (no discontinuous terms), and not with sensor noise, where the DOB
+    error they bound includes the measurement noise that the paper's proof takes as absent (the
+    paper's own gains break them on 94 % of scenario 3's flights; docs/tuning.md). They are
+    reported everywhere."""
+    return cfg.controller != "baseline" and not getattr(cfg, "sensor_noise", False)
 
 
 def sample_dt(cfg: Config) -> float:
@@ -153,9 +162,8 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
 
     mean_chatter = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / n_ok
     pen = dict(
-        # ref. [32] has no discontinuous terms: no (49, 65, 80)
-        bound=(0.0 if cfg.controller == "baseline"
-               else cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2)),
+        bound=(cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2) if bounds_apply(cfg)
+               else 0.0),
         tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
         chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.chatter_limit * prob.ref.chatter)),
         saturation=(cc.w_saturation * hinge(healthy_mean(metrics.smooth_saturation(stats)),

@@ -200,7 +200,7 @@ def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
         jnp.sqrt(cc.w_chatter) * over(jnp.mean(cost.chatter(cfg, stats), axis=0),
                                       cc.chatter_limit * prob.ref.chatter),
     ]
-    if cfg.controller != "baseline":
+    if cost.bounds_apply(cfg):
         parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))
     if getattr(cfg, "actuator_limits", False):
         parts.append(jnp.sqrt(cc.w_saturation / B)

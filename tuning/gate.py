@@ -10,7 +10,8 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
 - chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
   paper's on the same flights;
 - saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation;
-- bound conditions (49, 65, 80): hold on every healthy flight.
+- bound conditions (49, 65, 80): hold on every healthy flight, where they apply
+  (`tuning.cost.bounds_apply`: not with sensor noise; reported either way).
 Tracking (late RMS p50/p95/p99) is reported beside them, not gated: the gate is about safety.
 """
 
@@ -63,7 +64,7 @@ def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, prog
 
 
 def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation: float,
-           motor_limits: bool) -> list[tuple[str, bool, str]]:
+           motor_limits: bool, bounds: bool = True) -> list[tuple[str, bool, str]]:
     """(name, passed, detail) for every check of one scenario's `sat` flights."""
     p, t = report[GATED_LAW]["paper"], report[GATED_LAW]["tuned"]
     if t["tilt_deg"] is None:  # every flight diverged
@@ -81,8 +82,9 @@ def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation
         out.append(("saturation", t["sat_frac"]["mean"] <= limit,
                     f"mean {t['sat_frac']['mean']:.4f} vs paper {p['sat_frac']['mean']:.4f} "
                     f"+ {max_saturation:g}"))
-    out.append(("bounds", t["bounds_hold"] == 1.0,
-                f"hold on {100 * t['bounds_hold']:.2f} % of flights"))
+    if bounds:
+        out.append(("bounds", t["bounds_hold"] == 1.0,
+                    f"hold on {100 * t['bounds_hold']:.2f} % of flights"))
     return out
 
 

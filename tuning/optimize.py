@@ -145,6 +145,9 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="optax first-order method (with --lr, --clip), or lbfgs (zoom line search) "
                         "or lm (Levenberg-Marquardt): tuning.curvature")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
+    p.add_argument("--regrow", type=float, default=1.0,
+                   help="the safeguard multiplies the step length by this at each new best "
+                        "point, up to the full step (1: a halved step stays halved)")
     p.add_argument("--objective", default=cc.objective, choices=cost.OBJECTIVES,
                    help="over flights: mean, CVaR of the worst --alpha, or their average")
     p.add_argument("--alpha", type=float, default=cc.alpha, help="CVaR tail fraction, in (0, 1]")
@@ -192,6 +195,8 @@ def check_args(args) -> None:
     for name in ("seeds", "validate", "steps", "checkpoint_every"):
         if getattr(args, name) < 1:
             raise ValueError(f"{flag(name)} must be at least 1, got {getattr(args, name)}")
+    if not (math.isfinite(args.regrow) and args.regrow >= 1):
+        raise ValueError(f"--regrow must be a finite number of at least 1, got {args.regrow}")
     for name in ("lr", "clip", "dt", "horizon", "max_tilt", "max_chatter", "max_saturation"):
         v = getattr(args, name)
         if not (math.isfinite(v) and v > 0):
@@ -228,12 +233,14 @@ def check_args(args) -> None:
         raise ValueError(f"--resume: no checkpoint {ckpt}")
 
 
-def descent_step(tree, meta: dict, vg, update, problems):
+def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
     """One safeguarded descent step: evaluate at θ, then step or back off.
 
     A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
     and no more flights diverged there than at the best point; otherwise θ goes back to the best
-    point and the step length is halved (`scale`). A NaN gradient is never stepped on.
+    point and the step length is halved (`scale`). A NaN gradient is never stepped on. Each new
+    best point multiplies the step length by `grow`, up to the full step (`--regrow`; 1: never
+    regrown), so that one refused step need not slow the rest of the run.
     """
     theta, opt_state, best_theta = tree
     (val, aux), grad = vg(theta, problems)
@@ -253,14 +260,15 @@ def descent_step(tree, meta: dict, vg, update, problems):
         return (best_theta, opt_state, best_theta), meta
     if best is None or val < best["loss"]:
         meta["best"], best_theta = dict(loss=val, n_div=n_div, step=meta["step"]), theta
+        meta["scale"] = min(1.0, meta["scale"] * grow)
     updates, opt_state = update(grad, opt_state, theta)
     updates = jax.tree.map(lambda u: meta["scale"] * u, updates)
     return (optax.apply_updates(theta, updates), opt_state, best_theta), meta
 
 
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
-            "dt", "lr", "optimizer", "clip", "objective", "alpha", "w_u", "w_psi", "w_bound",
-            "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
+            "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
+            "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "w_saturation", "tune_filters", "mode")
 
 
@@ -327,7 +335,7 @@ def tune(args, cfgs, cc, problems, base):
                desc="tuning", disable=args.no_progress, file=sys.stderr)
     t0 = time.perf_counter()
     for step in bar:
-        tree, meta = descent_step(tree, meta, vg, update, problems)
+        tree, meta = descent_step(tree, meta, vg, update, problems, args.regrow)
         h = meta["history"][-1]
         bar.set_postfix(loss=f"{h['loss']:.4g}", obj=f"{h['objective']:.4g}",
                         pen=f"{h['penalty']:.2g}", div=h["n_diverged"],
@@ -346,7 +354,7 @@ def validation(args, scen, paper, tuned, cc):
         report[name] = gate.fly(cfg, nominal, spec, paper, tuned, args.validate, args.seed, settle,
                                 progress=not args.no_progress)
         found = gate.checks(report[name], args.max_tilt, args.max_chatter, args.max_saturation,
-                            getattr(cfg, "actuator_limits", False))
+                            getattr(cfg, "actuator_limits", False), cost.bounds_apply(cfg))
         if name in args.gate_scenario:
             found = [c for c in found if c[0] == "divergence"]
         checks += [(f"{name}: {c}", ok, d) for c, ok, d in found]
