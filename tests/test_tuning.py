@@ -277,11 +277,31 @@ def test_bound_conditions_are_not_penalised_under_sensor_noise():
         pens[name] = float(aux["pen_bound"])
         assert cost.bounds_apply(cfg) == (name == "scenario1")
     assert pens["scenario1"] > 1e3 and pens["scenario3"] == 0.0
-    f = dict(flights=4, diverged=0, tilt_deg=dict(max=1.0), chatter=[1.0] * 3,
-             sat_frac=dict(mean=0.0), bounds_hold=0.5)
-    report = {"sat": {"paper": f, "tuned": f}}
-    names = [[c[0] for c in gate.checks(report, 25, 2, 0.02, True, b)] for b in (True, False)]
+    f = dict(flights=4, diverged=0, tilt_deg=dict(max=1.0), bounds_hold=0.5)
+    pair = dict(flights=4, paper=dict(chatter=[1.0] * 3, sat_frac=0.0),
+                tuned=dict(chatter=[1.0] * 3, sat_frac=0.0))
+    report = {"sat": {"paper": f, "tuned": f, "paired": pair}}
+    names = [[c[0] for c in gate.checks(report, scenarios.get(n)[0], 25, 2, 0.02)]
+             for n in ("scenario1", "scenario3")]
     assert "bounds" in names[0] and "bounds" not in names[1]
+
+
+def test_relative_penalties_compare_the_flights_neither_gain_set_lost():
+    """A flight the paper's gains lost (ref.ok False) drops out of the chattering and saturation
+    comparison: whatever the paper's figures on it, the penalty equals that of the problem made of
+    the other flight alone."""
+    cfg, _, prob = make_problem("scenario3")
+    cc = cost.CostConfig(max_chatter=0.5, max_saturation=1e-6)
+    ref = prob.ref._replace(ok=jnp.array([True, False]),
+                            chatter=prob.ref.chatter.at[1].mul(100.0),
+                            saturation=prob.ref.saturation.at[1].set(0.9))
+    cut = jax.tree.map(lambda a: a[:1], (prob.plants, prob.keys, prob.ref._replace(J=None)))
+    alone = prob._replace(plants=cut[0], keys=cut[1], ref=cut[2]._replace(J=prob.ref.J))
+    gains = paper_gains()._replace(k=paper_gains().k * 1.2)
+    pen = [cost.loss((cfg,), cc, (p,), gains)[1] for p in (prob._replace(ref=ref), alone)]
+    for k in ("pen_chatter", "pen_saturation"):
+        assert float(pen[0][k]) == pytest.approx(float(pen[1][k]), rel=1e-5)
+    assert float(pen[0]["pen_chatter"]) > 0.1
 
 
 def test_chatter_penalty_aims_below_the_gates_limit(problem):

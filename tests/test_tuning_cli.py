@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from dobjax import metrics
+from dobjax import metrics, scenarios
 from dobjax.params import paper_gains
 from tuning import gate, montecarlo, optimize, training, uncertainty
 from tuning.gains_io import load_gains
@@ -107,21 +107,34 @@ def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, capsys):
     assert "every step was rejected" in capsys.readouterr().err
 
 
-def test_gate_checks_divergence_against_the_paper():
-    """One more divergence than the paper's fails; as many passes (hand-made figures)."""
-    def figs(diverged):
-        return dict(flights=100, diverged=diverged, divergence_ci95=[0, 1],
+def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0)):
+    """A hand-made `gate.fly` report of one scenario (paper, tuned), the `sat` law."""
+    def figs(k):
+        return dict(flights=100, diverged=k, divergence_ci95=[0, 1],
                     rms_late_mm=dict(mean=1, p50=1, p95=1, p99=1), tilt_deg=dict(p95=5, max=6),
                     chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
                     bounds_hold=1.0)
 
+    pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0]),
+                tuned=dict(chatter=list(chatter), sat_frac=sat[1]))
+    return {"sat": {"paper": figs(diverged[0]), "tuned": figs(diverged[1]), "paired": pair}}
+
+
+def test_gate_checks_divergence_against_the_paper():
+    """One more divergence than the paper's fails; as many passes (hand-made figures); the
+    relative checks read the paired figures (flights neither gain set diverged on)."""
+    s1, s3 = scenarios.scenario1()[0], scenarios.scenario3()[0]
+
+    def verdict(cfg, **kw):
+        return {n: p for n, p, _ in gate.checks(_gate_report(**kw), cfg, 25.0, 2.0, 0.02)}
+
     for tuned, ok in ((2, True), (3, False)):
-        report = {"sat": {"paper": figs(2), "tuned": figs(tuned)}}
-        got = dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))
+        got = verdict(s1, diverged=(2, tuned))
         assert got["divergence"] is ok and got["tilt"] and got["chattering"] and got["bounds"]
-    report = {"sat": {"paper": figs(0), "tuned": figs(0) | dict(chatter=[1.0, 2.5, 1.0])}}
-    assert not dict((n, p) for n, p, _ in gate.checks(report, 25.0, 2.0, 0.02, False))[
-        "chattering"]
+    assert not verdict(s1, chatter=(1.0, 2.5, 1.0))["chattering"]
+    assert "saturation" not in verdict(s1)
+    assert verdict(s3, sat=(0.10, 0.119))["saturation"]
+    assert not verdict(s3, sat=(0.10, 0.121))["saturation"]
 
 
 def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_validation(tmp_path):

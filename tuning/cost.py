@@ -20,9 +20,12 @@ over the flights that did not diverge — a diverged flight is priced by the cap
 - max tilt ≤ max_tilt on every flight (log-sum-exp over time);
 - chattering: the flights' mean total variation per second of U2…U4 ≤ (1 − chatter_margin) ×
   max_chatter × the paper's (the gate allows max_chatter: its flights are not the training ones);
-- with motor limits on, the flights' mean fraction of time a rotor is saturated ≤ the paper's on
-  the same flights + max_saturation (with thrust-to-weight 2 a 50 % rotor loss pins the front rotor
-  near its limit whatever the gains: only the saturation the gains add is theirs to answer for).
+- with motor limits on, the flights' mean fraction of time a rotor is saturated ≤ the paper's
+  + max_saturation. These two relative limits compare both gain sets on the flights neither
+  diverged on: a flight that only the tuned gains survive is flown at the edge (saturated,
+  busy), and counting it against them would penalise the rescue. (With thrust-to-weight 2 a 50 %
+  rotor loss pins the front rotor near its limit whatever the gains: only the saturation the
+  gains add is theirs to answer for.)
 The loss is the mean over problems of objective + penalties.
 """
 
@@ -71,8 +74,15 @@ class Reference(NamedTuple):
     """The paper gains' figures on a problem's flights."""
 
     J: jnp.ndarray  # () mean raw J over the healthy flights
-    chatter: jnp.ndarray  # (3,) mean total variation per second of U2, U3, U4 [N m/s]
-    saturation: jnp.ndarray  # () mean fraction of time a rotor command is saturated
+    chatter: jnp.ndarray  # (B, 3) total variation per second of U2, U3, U4 [N m/s], per flight
+    saturation: jnp.ndarray  # (B,) fraction of time a rotor command is saturated, per flight
+    ok: jnp.ndarray  # (B,) the flights the paper's gains fly without diverging
+
+
+def healthy_mean(x, ok):
+    """Mean of x over the flights (leading axis) where `ok`; 0 if there are none."""
+    ok = ok.reshape(ok.shape + (1,) * (x.ndim - 1))
+    return jnp.sum(jnp.where(ok, x, 0.0), axis=0) / jnp.maximum(jnp.sum(ok), 1)
 
 
 class Problem(NamedTuple):
@@ -134,15 +144,13 @@ def hinge(x, limit):
 
 def reference(cfg: Config, cc: CostConfig, model: Params, plants: Params, paper: Gains, keys,
               settle):
-    """The paper gains' `Reference` on these flights (diverged flights left out; if all of them
-    diverged, J = 1 and the chattering limit is floored, so the loss stays finite)."""
+    """The paper gains' `Reference` on these flights (J over its healthy flights; if all of them
+    diverged, J = 1, so the loss stays finite)."""
     stats, diverged = batch_stats(cfg, cc, model, plants, paper, keys, settle)
     ok = ~diverged
-    n_ok = jnp.sum(ok)
-    J = jnp.sum(jnp.where(ok, raw_cost(cc, stats), 0.0)) / jnp.maximum(n_ok, 1)
-    ch = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / jnp.maximum(n_ok, 1)
-    sat = jnp.sum(jnp.where(ok, stats.n_sat / stats.n, 0.0)) / jnp.maximum(n_ok, 1)
-    return Reference(jnp.where(n_ok > 0, J, 1.0), jnp.maximum(ch, 1e-9), sat)
+    J = healthy_mean(raw_cost(cc, stats), ok)
+    return Reference(jnp.where(jnp.any(ok), J, 1.0), chatter(cfg, stats), stats.n_sat / stats.n,
+                     ok)
 
 
 def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
@@ -154,20 +162,18 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
     obj = aggregate(cc, J)
     sm = cc.smoothing
     ok = ~diverged  # a diverged flight is priced by the cap; its last moments would swamp these
-    n_ok = jnp.maximum(jnp.sum(ok), 1)
+    both = ok & prob.ref.ok  # the relative limits compare the two gain sets on the same flights
     r = 1.0 - metrics.smooth_bounds(stats, gains, sm, ok) / jnp.maximum(gains.l, 1e-6)
-
-    def healthy_mean(x):
-        return jnp.sum(jnp.where(ok, x, 0.0)) / n_ok
-
-    mean_chatter = jnp.sum(jnp.where(ok[:, None], chatter(cfg, stats), 0.0), axis=0) / n_ok
+    ref_chatter = jnp.maximum(healthy_mean(prob.ref.chatter, both), 1e-9)
     pen = dict(
         bound=(cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2) if bounds_apply(cfg)
                else 0.0),
-        tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt)),
-        chatter=cc.w_chatter * jnp.sum(hinge(mean_chatter, cc.chatter_limit * prob.ref.chatter)),
-        saturation=(cc.w_saturation * hinge(healthy_mean(metrics.smooth_saturation(stats)),
-                                            prob.ref.saturation + cc.max_saturation)
+        tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt), ok),
+        chatter=cc.w_chatter * jnp.sum(hinge(healthy_mean(chatter(cfg, stats), both),
+                                             cc.chatter_limit * ref_chatter)),
+        saturation=(cc.w_saturation
+                    * hinge(healthy_mean(metrics.smooth_saturation(stats), both),
+                            healthy_mean(prob.ref.saturation, both) + cc.max_saturation)
                     if getattr(cfg, "actuator_limits", False) else 0.0),
     )
     penalty = sum(pen.values())

@@ -194,11 +194,12 @@ def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
     def over(x, limit):  # the residual of `cost.hinge`: hinge = over²
         return jax.nn.relu(x / limit - 1.0)
 
+    ref_chatter = cost.healthy_mean(prob.ref.chatter, prob.ref.ok)
     parts = [
         _safe_sqrt(flight_weights(cc, J) * J),
         jnp.sqrt(cc.w_tilt / B) * over(metrics.smooth_tilt(stats, sm), cc.max_tilt),
         jnp.sqrt(cc.w_chatter) * over(jnp.mean(cost.chatter(cfg, stats), axis=0),
-                                      cc.chatter_limit * prob.ref.chatter),
+                                      cc.chatter_limit * ref_chatter),
     ]
     if cost.bounds_apply(cfg):
         parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))

@@ -8,8 +8,9 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
 - divergence: no more diverged flights than the paper's gains;
 - tilt: every healthy flight's max |φ|, |θ| ≤ max_tilt;
 - chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
-  paper's on the same flights;
-- saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation;
+  paper's on the same flights (those neither gain set diverged on: `paired`);
+- saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation (the
+  same flights);
 - bound conditions (49, 65, 80): hold on every healthy flight, where they apply
   (`tuning.cost.bounds_apply`: not with sensor noise; reported either way).
 Tracking (late RMS p50/p95/p99) is reported beside them, not gated: the gate is about safety.
@@ -22,7 +23,7 @@ import math
 
 import numpy as np
 
-from tuning import montecarlo
+from tuning import cost, montecarlo
 from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
 from tuning.stats import describe, wilson_interval
 
@@ -52,20 +53,38 @@ def figures(m: dict) -> dict:
     )
 
 
+def paired(mp: dict, mt: dict) -> dict:
+    """Mean chattering (U2…U4) and saturated time of both gain sets over the flights that neither
+    diverged on: what the relative checks compare (a flight only the tuned gains survive is flown
+    at the edge and would count against them)."""
+    both = ~(np.asarray(mp["diverged"], bool) | np.asarray(mt["diverged"], bool))
+
+    def mean(m, col):
+        return float(np.mean(np.asarray(m[col])[both])) if both.any() else None
+
+    return dict(flights=int(both.sum()),
+                **{who: dict(chatter=[mean(m, c) for c in CHATTER_COLS],
+                             sat_frac=mean(m, "sat_frac"))
+                   for who, m in (("paper", mp), ("tuned", mt))})
+
+
 def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, progress=False):
-    """{law: {"paper": figures, "tuned": figures}} over flights 0 … n−1."""
+    """{law: {"paper": figures, "tuned": figures, "paired": `paired`}} over flights 0 … n−1."""
     out = {}
     for law in LAWS:
         res = montecarlo.run(dataclasses.replace(cfg, disc=law), nominal,
                              {"paper": paper, "tuned": tuned}, spec, n, seed=seed, settle=settle,
                              progress=progress)
-        out[law] = {k: figures(v) for k, v in res.metrics.items()}
+        m = res.metrics
+        out[law] = {k: figures(v) for k, v in m.items()} | {
+            "paired": paired(m["paper"], m["tuned"])}
     return out
 
 
-def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation: float,
-           motor_limits: bool, bounds: bool = True) -> list[tuple[str, bool, str]]:
-    """(name, passed, detail) for every check of one scenario's `sat` flights."""
+def checks(report: dict, cfg, max_tilt_deg: float, max_chatter: float,
+           max_saturation: float) -> list[tuple[str, bool, str]]:
+    """(name, passed, detail) for every check of one scenario's `sat` flights (saturation where
+    `cfg` has motor limits, the bound conditions where `cost.bounds_apply`)."""
     p, t = report[GATED_LAW]["paper"], report[GATED_LAW]["tuned"]
     if t["tilt_deg"] is None:  # every flight diverged
         return [("divergence", False, f"tuned {t['diverged']}/{t['flights']} diverged")]
@@ -73,16 +92,20 @@ def checks(report: dict, max_tilt_deg: float, max_chatter: float, max_saturation
             f"tuned {t['diverged']} vs paper {p['diverged']} of {t['flights']}"),
            ("tilt", t["tilt_deg"]["max"] <= max_tilt_deg,
             f"max {t['tilt_deg']['max']:.2f} deg, limit {max_tilt_deg:g}")]
-    ratio = [a / b if b else math.inf for a, b in zip(t["chatter"], p["chatter"])]
+    pair = report[GATED_LAW]["paired"]
+    if not pair["flights"]:
+        return out + [("chattering", False, "no flight that both gain sets survive")]
+    pp, pt = pair["paper"], pair["tuned"]
+    ratio = [a / b if b else math.inf for a, b in zip(pt["chatter"], pp["chatter"])]
     out.append(("chattering", max(ratio) <= max_chatter,
                 "U2..U4 " + ", ".join(f"{r:.2f}x" for r in ratio) + f" the paper's, "
                 f"limit {max_chatter:g}x"))
-    if motor_limits:
-        limit = p["sat_frac"]["mean"] + max_saturation
-        out.append(("saturation", t["sat_frac"]["mean"] <= limit,
-                    f"mean {t['sat_frac']['mean']:.4f} vs paper {p['sat_frac']['mean']:.4f} "
+    if getattr(cfg, "actuator_limits", False):
+        limit = pp["sat_frac"] + max_saturation
+        out.append(("saturation", pt["sat_frac"] <= limit,
+                    f"mean {pt['sat_frac']:.4f} vs paper {pp['sat_frac']:.4f} "
                     f"+ {max_saturation:g}"))
-    if bounds:
+    if cost.bounds_apply(cfg):
         out.append(("bounds", t["bounds_hold"] == 1.0,
                     f"hold on {100 * t['bounds_hold']:.2f} % of flights"))
     return out

@@ -353,8 +353,8 @@ def validation(args, scen, paper, tuned, cc):
     for name, (cfg, nominal, spec, settle) in scen.items():
         report[name] = gate.fly(cfg, nominal, spec, paper, tuned, args.validate, args.seed, settle,
                                 progress=not args.no_progress)
-        found = gate.checks(report[name], args.max_tilt, args.max_chatter, args.max_saturation,
-                            getattr(cfg, "actuator_limits", False), cost.bounds_apply(cfg))
+        found = gate.checks(report[name], cfg, args.max_tilt, args.max_chatter,
+                            args.max_saturation)
         if name in args.gate_scenario:
             found = [c for c in found if c[0] == "divergence"]
         checks += [(f"{name}: {c}", ok, d) for c, ok, d in found]

@@ -143,8 +143,7 @@ def judge(p, x) -> dict:
     out = {}
     for name, (cfg, nominal, spec, settle) in p.scen.items():
         rep = gate.fly(cfg, nominal, spec, p.paper, tuned, a.validate, a.seed, settle)
-        checks = gate.checks(rep, a.max_tilt, a.max_chatter, a.max_saturation,
-                             getattr(cfg, "actuator_limits", False))
+        checks = gate.checks(rep, cfg, a.max_tilt, a.max_chatter, a.max_saturation)
         out[name] = dict(report=rep, passed=all(ok for _, ok, _ in checks),
                          failed=[c for c, ok, _ in checks if not ok])
     return out
