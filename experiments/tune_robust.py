@@ -31,8 +31,9 @@ from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
 HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
-            "--tune-filters", "--chatter-margin", "0.1", "--regrow", "1.19", "--seeds", "8",
-            "--horizon", "25", "--steps", "60", "--validate", "512"]
+            "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
+            "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
+            "--validate", "512"]
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 

@@ -21,9 +21,10 @@ over the flights that did not diverge — a diverged flight is priced by the cap
 - chattering: the flights' mean total variation per second of U2…U4 ≤ (1 − chatter_margin) ×
   max_chatter × the paper's (the gate allows max_chatter: its flights are not the training ones);
 - with motor limits on, the flights' mean fraction of time a rotor is saturated ≤ the paper's
-  + max_saturation. These two relative limits compare both gain sets on the flights neither
-  diverged on: a flight that only the tuned gains survive is flown at the edge (saturated,
-  busy), and counting it against them would penalise the rescue. (With thrust-to-weight 2 a 50 %
+  + (1 − saturation_margin) × max_saturation (the gate allows max_saturation). These two
+  relative limits compare both gain sets on the flights neither diverged on: a flight that only
+  the tuned gains survive is flown at the edge (saturated, busy), and counting it against them
+  would penalise the rescue. (With thrust-to-weight 2 a 50 %
   rotor loss pins the front rotor near its limit whatever the gains: only the saturation the
   gains add is theirs to answer for.)
 The loss is the mean over problems of objective + penalties.
@@ -61,6 +62,7 @@ class CostConfig:
     chatter_margin: float = 0.0  # training aims at (1 − this) × max_chatter (docs/tuning.md)
     w_chatter: float = 10.0
     max_saturation: float = 0.02  # limit of the saturated time, above the paper gains' (fraction)
+    saturation_margin: float = 0.0  # training aims at the paper's + (1 − this) × max_saturation
     w_saturation: float = 10.0
     smoothing: metrics.Smoothing = metrics.Smoothing()
 
@@ -68,6 +70,12 @@ class CostConfig:
     def chatter_limit(self) -> float:
         """The chattering ratio the training penalty allows (the gate allows max_chatter)."""
         return (1.0 - self.chatter_margin) * self.max_chatter
+
+    @property
+    def saturation_limit(self) -> float:
+        """The saturated time above the paper's the training penalty allows (the gate allows
+        max_saturation)."""
+        return (1.0 - self.saturation_margin) * self.max_saturation
 
 
 class Reference(NamedTuple):
@@ -173,7 +181,7 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
                                              cc.chatter_limit * ref_chatter)),
         saturation=(cc.w_saturation
                     * hinge(healthy_mean(metrics.smooth_saturation(stats), both),
-                            healthy_mean(prob.ref.saturation, both) + cc.max_saturation)
+                            healthy_mean(prob.ref.saturation, both) + cc.saturation_limit)
                     if getattr(cfg, "actuator_limits", False) else 0.0),
     )
     penalty = sum(pen.values())

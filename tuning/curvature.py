@@ -205,7 +205,7 @@ def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
         parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))
     if getattr(cfg, "actuator_limits", False):
         parts.append(jnp.sqrt(cc.w_saturation / B)
-                     * over(metrics.smooth_saturation(stats), cc.max_saturation))
+                     * over(metrics.smooth_saturation(stats), cc.saturation_limit))
     return jnp.concatenate(parts), jnp.sum(diverged)
 
 

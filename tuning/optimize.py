@@ -171,6 +171,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--max-saturation", type=float, default=cc.max_saturation,
                    help="limit of the mean fraction of time a rotor is saturated, above the "
                         "paper gains' on the same flights (motor limits on)")
+    p.add_argument("--saturation-margin", type=float, default=cc.saturation_margin,
+                   help="training penalises saturated time above the paper's + (1 - this) x "
+                        "--max-saturation; the gate checks --max-saturation")
     p.add_argument("--w-saturation", type=float, default=cc.w_saturation,
                    help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
@@ -201,14 +204,15 @@ def check_args(args) -> None:
         v = getattr(args, name)
         if not (math.isfinite(v) and v > 0):
             raise ValueError(f"{flag(name)} must be a positive finite number, got {v}")
-    for name in ("w_u", "w_psi", "w_bound", "safety", "w_tilt", "chatter_margin", "w_chatter",
+    for name in ("w_u", "w_psi", "w_bound", "safety", "w_tilt", "chatter_margin",
+                 "saturation_margin", "w_chatter",
                  "w_saturation", "settle"):
         v = getattr(args, name)
         if not (math.isfinite(v) and v >= 0):
             raise ValueError(f"{flag(name)} must be a non-negative finite number, got {v}")
     if not (0 < args.alpha <= 1):
         raise ValueError(f"--alpha must be in (0, 1], got {args.alpha}")
-    for name in ("safety", "chatter_margin"):
+    for name in ("safety", "chatter_margin", "saturation_margin"):
         if not getattr(args, name) < 1:
             raise ValueError(f"{flag(name)} must be below 1 (a relative margin), got "
                              f"{getattr(args, name)}")
@@ -269,6 +273,7 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
+            "saturation_margin",
             "max_saturation", "w_saturation", "tune_filters", "mode")
 
 
@@ -283,6 +288,7 @@ def cost_config(args) -> cost.CostConfig:
         w_bound=args.w_bound, safety=args.safety,
         max_tilt=math.radians(args.max_tilt), w_tilt=args.w_tilt, max_chatter=args.max_chatter,
         chatter_margin=args.chatter_margin, w_chatter=args.w_chatter,
+        saturation_margin=args.saturation_margin,
         max_saturation=args.max_saturation, w_saturation=args.w_saturation)
 
 
