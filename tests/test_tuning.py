@@ -304,6 +304,21 @@ def test_relative_penalties_compare_the_flights_neither_gain_set_lost():
     assert float(pen[0]["pen_chatter"]) > 0.1
 
 
+def test_saturation_penalty_aims_below_the_gates_limit():
+    """Gains that saturate the rotors more than the paper's on scenario 3: the penalty with margin m
+    is that of a limit (1 − m) × max_saturation without one, and larger than without the margin."""
+    cfg, _, prob = make_problem("scenario3")
+    gains = paper_gains()._replace(k=paper_gains().k * 3.0)
+
+    def pen(max_sat, margin):
+        cc = cost.CostConfig(max_saturation=max_sat, saturation_margin=margin)
+        return float(cost.loss((cfg,), cc, (prob,), gains)[1]["pen_saturation"])
+
+    with_margin = pen(0.02, 0.5)
+    assert with_margin == pytest.approx(pen(0.01, 0.0), rel=1e-6)
+    assert with_margin > pen(0.02, 0.0) and with_margin > 0
+
+
 def test_chatter_penalty_aims_below_the_gates_limit(problem):
     """At the paper's gains each chattering ratio is 1. With max_chatter 1 the gate's limit is met
     exactly; the training penalty aims at (1 − m) × 1 and so costs w · 3 · (1/(1 − m) − 1)²."""
