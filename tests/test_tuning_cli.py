@@ -107,7 +107,7 @@ def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, capsys):
     assert "every step was rejected" in capsys.readouterr().err
 
 
-def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0)):
+def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilt=(6.0, 6.0)):
     """A hand-made `gate.fly` report of one scenario (paper, tuned), the `sat` law."""
     def figs(k):
         return dict(flights=100, diverged=k, divergence_ci95=[0, 1],
@@ -115,8 +115,8 @@ def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0)):
                     chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
                     bounds_hold=1.0)
 
-    pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0]),
-                tuned=dict(chatter=list(chatter), sat_frac=sat[1]))
+    pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0], max_tilt_deg=tilt[0]),
+                tuned=dict(chatter=list(chatter), sat_frac=sat[1], max_tilt_deg=tilt[1]))
     return {"sat": {"paper": figs(diverged[0]), "tuned": figs(diverged[1]), "paired": pair}}
 
 
@@ -135,6 +135,9 @@ def test_gate_checks_divergence_against_the_paper():
     assert "saturation" not in verdict(s1)
     assert verdict(s3, sat=(0.10, 0.119))["saturation"]
     assert not verdict(s3, sat=(0.10, 0.121))["saturation"]
+    # tilt: 25 deg, or the paper's largest on the same flights where that is larger
+    assert verdict(s1, tilt=(16.0, 24.9))["tilt"] and not verdict(s1, tilt=(16.0, 25.1))["tilt"]
+    assert verdict(s3, tilt=(31.9, 31.0))["tilt"] and not verdict(s3, tilt=(31.9, 32.0))["tilt"]
 
 
 def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_validation(tmp_path):
