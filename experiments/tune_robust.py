@@ -1,9 +1,10 @@
 """The README's headline: robust tuning over scenarios 1 and 2, gated, with figures.
 
-    python -m experiments.tune_robust [--out DIR] [--plots-only] [TUNER FLAGS ...]
+    python -m experiments.tune_robust [--out DIR] [--preset field] [--plots-only] [TUNER FLAGS ...]
 
-Runs `python -m tuning.optimize` with `HEADLINE` (any extra flag is passed on and overrides it)
-and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then draws from what it wrote:
+Runs `python -m tuning.optimize` with `HEADLINE` (or `--preset field`: `FIELD`; any extra flag
+is passed on and overrides it) and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then
+draws from what it wrote:
 `cost_curve.png` (training loss, objective and each penalty per step), `gate.png` (the validation
 gate's figures, paper vs tuned, per scenario, `sat` law) and, per scenario, `SCEN_flight0.png`
 (validation flight 0 flown with both gain sets: position errors, attitude, controls).
@@ -30,10 +31,14 @@ from tuning import optimize, training, uncertainty
 from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
-HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
-            "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
-            "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
-            "--validate", "512"]
+HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
+            "--steps", "60", "--validate", "512", "--gate-scenario", "scenario3"]
+# Scenarios 1–3 in training, 28 variables (README: the gate refused the result on scenario 3's tilt)
+FIELD = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
+         "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
+         "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
+         "--validate", "512"]
+PRESETS = {"headline": HEADLINE, "field": FIELD}
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 
@@ -110,12 +115,14 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="results/tuning", help="output folder")
     ap.add_argument("--plots-only", action="store_true", help="only redraw the figures")
+    ap.add_argument("--preset", choices=PRESETS, default="headline",
+                    help="tuner flags: the headline's, or 'field' (scenarios 1-3, filters tuned)")
     args, tuner_flags = ap.parse_known_args(argv)
     out = Path(args.out)
     gains_file, history = out / "tuned_gains.yaml", out / "history.json"
     if not args.plots_only:
-        rc = optimize.main(HEADLINE + tuner_flags + ["--out", str(gains_file), "--history",
-                                                     str(history)])
+        rc = optimize.main(PRESETS[args.preset] + tuner_flags
+                           + ["--out", str(gains_file), "--history", str(history)])
         if rc:
             return rc
     if not gains_file.is_file():
