@@ -38,6 +38,12 @@ def problem():
     return (cfg,), cc, (prob,), gains, theta
 
 
+@pytest.fixture(scope="module")
+def field_problem():
+    """Scenario 3's training problem of 2 flights (motor limits, sensor noise, 250 Hz control)."""
+    return make_problem("scenario3")
+
+
 def _fd_gradient(problem, h=1e-5):
     cfgs, cc, probs, gains, theta = problem
     f = jax.jit(lambda th: cost.loss(cfgs, cc, probs, optimize.to_gains(th, gains))[0])
@@ -265,14 +271,14 @@ def test_descent_step_regrows_the_step_after_new_best_points():
         assert [h["scale"] for h in meta["history"]] == pytest.approx(scales)
 
 
-def test_bound_conditions_are_not_penalised_under_sensor_noise():
+def test_bound_conditions_are_not_penalised_under_sensor_noise(field_problem):
     """With l far below the DOB error every bound condition fails: scenario 1 pays the penalty
     w · Σ (δ − r_j)² with r_j ≈ 1 − max‖h e‖ / l_j ≪ 0; scenario 3 (sensor noise) pays none, and
     its gate has no bounds check, while scenario 1's has one."""
     gains = paper_gains()._replace(l=np.full(3, 1e-3))
     pens = {}
     for name in ("scenario1", "scenario3"):
-        cfg, cc, prob = make_problem(name)
+        cfg, cc, prob = make_problem(name) if name == "scenario1" else field_problem
         aux = cost.loss((cfg,), cc, (prob,), gains)[1]
         pens[name] = float(aux["pen_bound"])
         assert cost.bounds_apply(cfg) == (name == "scenario1")
@@ -286,11 +292,11 @@ def test_bound_conditions_are_not_penalised_under_sensor_noise():
     assert "bounds" in names[0] and "bounds" not in names[1]
 
 
-def test_relative_penalties_compare_the_flights_neither_gain_set_lost():
+def test_relative_penalties_compare_the_flights_neither_gain_set_lost(field_problem):
     """A flight the paper's gains lost (ref.ok False) drops out of the chattering and saturation
     comparison: whatever the paper's figures on it, the penalty equals that of the problem made of
     the other flight alone."""
-    cfg, _, prob = make_problem("scenario3")
+    cfg, _, prob = field_problem
     cc = cost.CostConfig(max_chatter=0.5, max_saturation=1e-6)
     ref = prob.ref._replace(ok=jnp.array([True, False]),
                             chatter=prob.ref.chatter.at[1].mul(100.0),
@@ -304,10 +310,10 @@ def test_relative_penalties_compare_the_flights_neither_gain_set_lost():
     assert float(pen[0]["pen_chatter"]) > 0.1
 
 
-def test_saturation_penalty_aims_below_the_gates_limit():
+def test_saturation_penalty_aims_below_the_gates_limit(field_problem):
     """Gains that saturate the rotors more than the paper's on scenario 3: the penalty with margin m
     is that of a limit (1 − m) × max_saturation without one, and larger than without the margin."""
-    cfg, _, prob = make_problem("scenario3")
+    cfg, _, prob = field_problem
     gains = paper_gains()._replace(k=paper_gains().k * 3.0)
 
     def pen(max_sat, margin):

@@ -60,16 +60,18 @@ def test_resume_refuses_a_different_run(tmp_path):
 
 
 def test_gate_rejects_gains_that_fail_it(tmp_path, capsys):
-    """A tilt limit below what any gains fly (1°): the gate fails, --out is not written, the
-    gains go to OUT.rejected.yaml with the failed check in their provenance, exit status 1."""
+    """A chattering limit below the paper's own (0.5×; one step's best point is the start, so
+    the tuned gains chatter 1.0× the paper's): the gate fails, --out is not written, the gains go
+    to OUT.rejected.yaml with the failed check in their provenance, exit status 1."""
     out = tmp_path / "g.yaml"
-    assert optimize.main(_argv(out, 1, "--max-tilt", "1")) == 1
+    assert optimize.main(_argv(out, 1, "--max-chatter", "0.5")) == 1
     assert not out.exists()
     rejected = tmp_path / "g.rejected.yaml"
     prov = yaml.safe_load(rejected.read_text())["provenance"]
     assert prov["gate_passed"] is False
-    assert prov["gate"]["scenario1: tilt"]["passed"] is False
-    assert "validation gate failed: scenario1: tilt" in capsys.readouterr().err
+    assert prov["gate"]["scenario1: chattering"]["passed"] is False
+    assert prov["gate"]["scenario1: tilt"]["passed"] is True
+    assert "validation gate failed: scenario1: chattering" in capsys.readouterr().err
 
 
 def test_tuner_takes_an_airframe_file_and_records_it(tmp_path):
