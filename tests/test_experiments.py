@@ -251,3 +251,16 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
         diff = [f for f in ("k", "l", "Ld", "a", "eps")
                 if not np.allclose(getattr(changed, f), getattr(g, f))]
         assert len(diff) == 1, (name, diff)
+
+
+def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
+    """Each preset of `experiments.tune_robust` parses as a tuner command line (flags exist, values
+    pass `check_args`); the field preset trains on scenario 3 and the headline gates on it."""
+    from experiments import tune_robust
+    from tuning import optimize
+
+    args = {name: optimize.parse_args(flags + ["--out", str(tmp_path / "g.yaml")])
+            for name, flags in tune_robust.PRESETS.items()}
+    assert args["field"].scenario == ["scenario1", "scenario2", "scenario3"]
+    assert args["field"].tune_filters and args["field"].saturation_margin == 0.5
+    assert args["headline"].gate_scenario == ["scenario3"] and not args["headline"].tune_filters
