@@ -13,6 +13,7 @@ import yaml
 from dobjax import metrics, scenarios
 from dobjax.params import paper_gains
 from tuning import gate, montecarlo, optimize, training, uncertainty
+from tuning.flight_metrics import CHATTER_COLS
 from tuning.gains_io import load_gains
 
 HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
@@ -120,6 +121,21 @@ def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilt=
     pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0], max_tilt_deg=tilt[0]),
                 tuned=dict(chatter=list(chatter), sat_frac=sat[1], max_tilt_deg=tilt[1]))
     return {"sat": {"paper": figs(diverged[0]), "tuned": figs(diverged[1]), "paired": pair}}
+
+
+def test_gate_pairs_the_flights_neither_gain_set_lost():
+    """`gate.paired` reads only flights 1 and 3 here (the paper lost 0, the tuned gains lost 2):
+    their means, and the larger tilt, by hand."""
+    def metrics_of(diverged, base):
+        m = {c: base + np.arange(4.0) for c in CHATTER_COLS}
+        return m | dict(diverged=np.array(diverged), sat_frac=base + np.arange(4.0),
+                        max_tilt_deg=np.array([90.0, 5.0, 80.0, 7.0]) + base)
+
+    pair = gate.paired(metrics_of([1, 0, 0, 0], 0.0), metrics_of([0, 0, 1, 0], 10.0))
+    assert pair["flights"] == 2
+    assert pair["paper"]["chatter"] == [2.0] * 3 and pair["paper"]["sat_frac"] == 2.0
+    assert pair["tuned"]["sat_frac"] == 12.0 and pair["tuned"]["max_tilt_deg"] == 17.0
+    assert pair["paper"]["max_tilt_deg"] == 7.0
 
 
 def test_gate_checks_divergence_against_the_paper():

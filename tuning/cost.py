@@ -24,9 +24,8 @@ over the flights that did not diverge — a diverged flight is priced by the cap
   + (1 − saturation_margin) × max_saturation (the gate allows max_saturation). These two
   relative limits compare both gain sets on the flights neither diverged on: a flight that only
   the tuned gains survive is flown at the edge (saturated, busy), and counting it against them
-  would penalise the rescue. (With thrust-to-weight 2 a 50 %
-  rotor loss pins the front rotor near its limit whatever the gains: only the saturation the
-  gains add is theirs to answer for.)
+  would penalise the rescue. (With thrust-to-weight 2 a 50 % rotor loss pins the front rotor
+  near its limit whatever the gains: only the saturation the gains add is theirs to answer for.)
 The loss is the mean over problems of objective + penalties.
 """
 
@@ -109,7 +108,7 @@ def bounds_apply(cfg: Config) -> bool:
     error they bound includes the measurement noise that the paper's proof takes as absent (the
     paper's own gains break them on 94 % of scenario 3's flights; docs/tuning.md). They are
     reported everywhere."""
-    return cfg.controller != "baseline" and not getattr(cfg, "sensor_noise", False)
+    return cfg.controller != "baseline" and not cfg.sensor_noise
 
 
 def sample_dt(cfg: Config) -> float:

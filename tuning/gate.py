@@ -7,8 +7,8 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
 
 - divergence: no more diverged flights than the paper's gains;
 - tilt: the max |φ|, |θ| of every flight both gain sets survive ≤ max_tilt, or ≤ the paper's
-  largest there where that is larger
-  (scenario 3's paper gains tilt to 32°: there the limit would judge the scenario, not the gains);
+  largest there where that is larger (scenario 3's paper gains tilt to 32°: there the limit
+  would judge the scenario, not the gains);
 - chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
   paper's on the same flights (those neither gain set diverged on: `paired`);
 - saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation (the
@@ -61,15 +61,13 @@ def paired(mp: dict, mt: dict) -> dict:
     flown at the edge and would count against them)."""
     both = ~(np.asarray(mp["diverged"], bool) | np.asarray(mt["diverged"], bool))
 
-    def mean(m, col):
-        return float(np.mean(np.asarray(m[col])[both])) if both.any() else None
-
-    def peak(m, col):
-        return float(np.max(np.asarray(m[col])[both])) if both.any() else None
+    def over(m, col, reduce):
+        return float(reduce(np.asarray(m[col])[both])) if both.any() else None
 
     return dict(flights=int(both.sum()),
-                **{who: dict(chatter=[mean(m, c) for c in CHATTER_COLS],
-                             sat_frac=mean(m, "sat_frac"), max_tilt_deg=peak(m, "max_tilt_deg"))
+                **{who: dict(chatter=[over(m, c, np.mean) for c in CHATTER_COLS],
+                             sat_frac=over(m, "sat_frac", np.mean),
+                             max_tilt_deg=over(m, "max_tilt_deg", np.max))
                    for who, m in (("paper", mp), ("tuned", mt))})
 
 

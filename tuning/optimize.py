@@ -273,8 +273,7 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
-            "saturation_margin",
-            "max_saturation", "w_saturation", "tune_filters", "mode")
+            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "mode")
 
 
 def run_id(args) -> dict:
