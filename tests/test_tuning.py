@@ -18,11 +18,11 @@ SPEC = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC),
                           scenarios.scenario1()[0])[0]
 
 
-def make_problem(name="scenario1", seeds=2, **overrides):
+def make_problem(name="scenario1", seeds=2, law="tanh", **overrides):
     """A robust training problem of `seeds` drawn plants, as `python -m tuning.optimize` builds."""
     cfg, nominal, spec, settle = training.scenario_spec(
         name, dict(uncertainty.load_spec(uncertainty.DEFAULT_SPEC)), HORIZON, 1e-3, SETTLE,
-        overrides)
+        overrides, law)
     cc = cost.CostConfig()
     prob = training.problem(cfg, cc, nominal, spec, settle, 0, seeds, paper_gains())
     return cfg, cc, prob
@@ -79,6 +79,22 @@ def test_gradient_matches_central_differences(problem, fd_grad, mode):
     for name in theta:
         np.testing.assert_allclose(grad[name], fd_grad[name], rtol=1e-4,
                                    atol=1e-6 * np.abs(fd_grad[name]).max())
+
+
+def test_sat_law_gradient_matches_central_differences(field_problem):
+    """`--law sat`: the loss through sat(z/ε) is piecewise smooth (a kink wherever |z| crosses ε),
+    and its reverse-mode gradient agrees with central differences, 16 variables, scenario 3
+    (where sensor noise drives z to ε and beyond, so the two laws differ)."""
+    cfg, cc, prob = make_problem("scenario3", law="sat")
+    assert cfg.disc == "sat"
+    gains = paper_gains()
+    theta = optimize.to_theta(gains, tune_filters=False)
+    sat = ((cfg,), cc, (prob,), gains, theta)
+    _, grad = optimize.make_value_and_grad(sat[0], cc, gains, "reverse")(theta, (prob,))
+    assert _rel_err(grad, _fd_gradient(sat)) < 1e-4
+    tcfg, _, tprob = field_problem
+    _, tanh_grad = optimize.make_value_and_grad((tcfg,), cc, gains, "reverse")(theta, (tprob,))
+    assert abs(grad["eps"] - tanh_grad["eps"]) > 0.01 * abs(tanh_grad["eps"])
 
 
 def test_no_nan_gradient_in_tuning_box(problem):

@@ -4,7 +4,7 @@ Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, 
 `--tune-filters` log a (6, 2): positive by construction. The loss (`tuning.cost.loss`) spans every
 `--scenario`; each scenario's training flights draw their plant from the uncertainty spec
 (plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
-smooth tanh(z/ε) law.
+smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
 Safety (tilt, chattering, saturation, bound conditions 49/65/80) enters as penalties. The result
 is written only if it passes the validation gate (`tuning.gate`) on fresh flights; otherwise
 OUT.rejected.yaml is written and the exit status is 1.
@@ -177,6 +177,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--w-saturation", type=float, default=cc.w_saturation,
                    help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
+    p.add_argument("--law", default="tanh", choices=("tanh", "sat"),
+                   help="law flown while tuning: tanh(z/eps) (smooth) or sat(z/eps), the one the "
+                        "gate judges (docs/tuning.md)")
     p.add_argument("--mode", default="reverse", choices=("reverse", "forward"),
                    help="gradient: reverse mode (checkpointed) or forward mode (jacfwd)")
     p.add_argument("--out", default="tuned_gains.yaml", help="output gains YAML")
@@ -273,7 +276,7 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
-            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "mode")
+            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "law", "mode")
 
 
 def run_id(args) -> dict:
@@ -299,7 +302,8 @@ def setup(args):
     if not args.settle < args.horizon:
         raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
     frame = airframe.overrides(args.airframe)
-    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame)
+    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame,
+                                             args.law)
             for name in args.scenario + args.gate_scenario}
     base = resolve_gains(args.init, paper)
     for cfg, nominal, _, _ in scen.values():
@@ -389,7 +393,7 @@ def main(argv=None) -> int:
     passed = all(ok for _, ok, _ in checks)
     h0, hb = meta["history"][0], meta["history"][meta["best"]["step"]]
     provenance = dict(
-        run_id(args), disc_trained="tanh", validate=args.validate,
+        run_id(args), disc_trained=args.law, validate=args.validate,
         gate_scenario=list(args.gate_scenario),
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],

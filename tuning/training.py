@@ -54,9 +54,10 @@ def late_window(cfg: Config, settle: float) -> float:
 
 
 def scenario_spec(name: str, entries: dict, horizon: float, dt: float, settle: float,
-                  overrides: dict | None = None):
-    """(cfg with the tanh law, nominal Params, active spec, late window start) of a scenario."""
-    cfg, nominal, _ = scenarios.get(name, horizon=horizon, dt=dt, disc="tanh",
+                  overrides: dict | None = None, law: str = "tanh"):
+    """(cfg with the training `law`, nominal Params, active spec, late window start) of a
+    scenario."""
+    cfg, nominal, _ = scenarios.get(name, horizon=horizon, dt=dt, disc=law,
                                     **(overrides or {}))
     spec, _ = uncertainty.active(entries, cfg)
     settle = late_window(cfg, settle)
