@@ -1,9 +1,10 @@
-"""The README's headline: robust tuning over scenarios 1 and 2, gated, with figures.
+"""The README's headline: robust tuning over scenarios 1–3, gated, with figures.
 
-    python -m experiments.tune_robust [--out DIR] [--preset field] [--plots-only] [TUNER FLAGS ...]
+    python -m experiments.tune_robust [--out DIR] [--preset NAME] [--plots-only] [TUNER FLAGS ...]
 
-Runs `python -m tuning.optimize` with `HEADLINE` (or `--preset field`: `FIELD`; any extra flag
-is passed on and overrides it) and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then
+Runs `python -m tuning.optimize` with the flags of `PRESETS[NAME]` (default `headline`; `16var`
+and `field-tanh` reproduce the README's earlier candidates; any extra flag is passed on and
+overrides them) and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then
 draws from what it wrote:
 `cost_curve.png` (training loss, objective and each penalty per step), `gate.png` (the validation
 gate's figures, paper vs tuned, per scenario, `sat` law) and, per scenario, `SCEN_flight0.png`
@@ -31,14 +32,19 @@ from tuning import optimize, training, uncertainty
 from tuning.gains_io import load_gains, resolve_gains
 from tuning.io import cli_errors
 
-HEADLINE = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
-            "--steps", "60", "--validate", "512", "--gate-scenario", "scenario3"]
-# Scenarios 1–3 in training, 28 variables (README: the gate refused the result on scenario 3's tilt)
-FIELD = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
-         "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
-         "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
-         "--validate", "512"]
-PRESETS = {"headline": HEADLINE, "field": FIELD}
+# Scenarios 1–3 in training, 28 variables, tanh law (results/tuning_field: the gate refused it on
+# one scenario-3 flight's tilt under the sat law)
+FIELD_TANH = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario", "scenario3",
+              "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
+              "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
+              "--validate", "512"]
+# The headline (results/tuning): the same, trained on the sat law that the gate judges
+HEADLINE = FIELD_TANH + ["--law", "sat"]
+# The headline before it (results/tuning_16var): scenarios 1 and 2, 16 variables, scenario 3 in
+# the gate only
+SIXTEEN = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
+           "--steps", "60", "--validate", "512", "--gate-scenario", "scenario3"]
+PRESETS = {"headline": HEADLINE, "16var": SIXTEEN, "field-tanh": FIELD_TANH}
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 
@@ -116,7 +122,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="results/tuning", help="output folder")
     ap.add_argument("--plots-only", action="store_true", help="only redraw the figures")
     ap.add_argument("--preset", choices=PRESETS, default="headline",
-                    help="tuner flags: the headline's, or 'field' (scenarios 1-3, filters tuned)")
+                    help="tuner flags: the headline's (default) or an earlier candidate's")
     args, tuner_flags = ap.parse_known_args(argv)
     out = Path(args.out)
     gains_file, history = out / "tuned_gains.yaml", out / "history.json"

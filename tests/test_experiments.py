@@ -255,12 +255,15 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
 
 def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
     """Each preset of `experiments.tune_robust` parses as a tuner command line (flags exist, values
-    pass `check_args`); the field preset trains on scenario 3 and the headline gates on it."""
+    pass `check_args`); the headline trains on scenarios 1–3 with the filters free and the sat law,
+    the 16-variable one gates on scenario 3 without training on it."""
     from experiments import tune_robust
     from tuning import optimize
 
     args = {name: optimize.parse_args(flags + ["--out", str(tmp_path / "g.yaml")])
             for name, flags in tune_robust.PRESETS.items()}
-    assert args["field"].scenario == ["scenario1", "scenario2", "scenario3"]
-    assert args["field"].tune_filters and args["field"].saturation_margin == 0.5
-    assert args["headline"].gate_scenario == ["scenario3"] and not args["headline"].tune_filters
+    head = args["headline"]
+    assert head.scenario == ["scenario1", "scenario2", "scenario3"] and head.law == "sat"
+    assert head.tune_filters and head.saturation_margin == 0.5
+    assert vars(args["field-tanh"]) == vars(head) | {"law": "tanh"}
+    assert args["16var"].gate_scenario == ["scenario3"] and not args["16var"].tune_filters

@@ -1,19 +1,20 @@
-k: [1.4623061418533325, 6.029117584228516, 15.559703826904297, 17.64475440979004, 1.3348102569580078,
-  2.644331932067871]
-l: [1.0036355257034302, 21.446460723876953, 2.674865484237671]
-Ld: [5.58966064453125, 5.80741548538208, 3.9125096797943115, 4.039285182952881, 5.326549530029297, 5.332146167755127]
+k: [1.8538092374801636, 6.632772445678711, 17.19658088684082, 11.914259910583496, 1.8920867443084717,
+  2.6978824138641357]
+l: [1.1089799404144287, 22.192832946777344, 2.6659352779388428]
+Ld: [4.002185344696045, 6.1361165046691895, 2.1259071826934814, 4.226607799530029, 6.0049028396606445,
+  7.412739276885986]
 a:
-- [1.0, 2.0]
-- [25.0, 10.0]
-- [64.0, 16.0]
-- [400.0, 40.0]
-- [1.0, 2.0]
-- [25.0, 10.0]
-eps: 0.2284652441740036
+- [1.115092158317566, 1.4302304983139038]
+- [21.469409942626953, 10.119826316833496]
+- [73.8766860961914, 19.438077926635742]
+- [471.01910400390625, 52.33776092529297]
+- [1.290720820426941, 1.6431989669799805]
+- [34.15513229370117, 7.503452301025391]
+eps: 0.3029572069644928
 provenance:
-  date: '2026-12-14T01:03:54+00:00'
+  date: '2026-12-16T05:49:21+00:00'
   version: 0.1.0
-  scenario: [scenario1, scenario2]
+  scenario: [scenario1, scenario2, scenario3]
   spec: /work/main/tuning/default_uncertainty.yaml
   vary: []
   init: paper
@@ -26,6 +27,7 @@ provenance:
   lr: 0.05
   optimizer: adam
   clip: 1.0
+  regrow: 1.19
   objective: mean+cvar
   alpha: 0.25
   w_u: 0.0
@@ -35,24 +37,30 @@ provenance:
   max_tilt: 25.0
   w_tilt: 10.0
   max_chatter: 2.0
+  chatter_margin: 0.1
   w_chatter: 10.0
   max_saturation: 0.02
+  saturation_margin: 0.5
   w_saturation: 10.0
-  tune_filters: false
+  tune_filters: true
+  law: sat
   mode: reverse
-  disc_trained: tanh
+  disc_trained: sat
   validate: 512
+  gate_scenario: []
   train_flights: [1073741824, 1073741832]
   validation_flights: [0, 512]
   steps: 60
-  best_step: 59
-  loss_start: 1.1506710052490234
-  loss_best: 0.6644831895828247
+  best_step: 58
+  loss_start: 2.9715585708618164
+  loss_best: 0.6781008243560791
   uncertainty:
     scenario1: {m: 'uniform:10%', I: 'uniform:10%', Cd: 'uniform:20%', lam: 'uniform:0.5,0.8', t_fail: 'uniform:10,20.5',
       W6: 'uniform:10,30'}
     scenario2: {m: 'uniform:10%', I: 'uniform:10%', lag_pole: 'uniform:10,40'}
-  late_window_s: {scenario1: 10.0, scenario2: 0.0}
+    scenario3: {m: 'uniform:10%', I: 'uniform:10%', Cd: 'uniform:20%', lam: 'uniform:0.5,0.8', t_fail: 'uniform:10,20.5',
+      W6: 'uniform:10,30', lag_pole: 'uniform:10,40', thrust_max: 'uniform:10%', noise_scale: 'uniform:0.5,2'}
+  late_window_s: {scenario1: 10.0, scenario2: 0.0, scenario3: 10.0}
   cost:
     w_psi: 1.0
     w_u: 0.0
@@ -64,11 +72,13 @@ provenance:
     max_tilt: 0.4363323129985824
     w_tilt: 10.0
     max_chatter: 2.0
+    chatter_margin: 0.1
     w_chatter: 10.0
     max_saturation: 0.02
+    saturation_margin: 0.5
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 1127.9
+  wall_s: 1569.8
   validation:
     scenario1:
       sat:
@@ -86,12 +96,22 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 4.752978807573527, p50: 4.639389226213098, p95: 7.198848784901201, p99: 9.026471897959707}
-          tilt_deg: {p95: 10.343378400802612, max: 16.703670501708984}
-          chatter: [0.0920663411161513, 0.1528922772995429, 0.010645238642609911]
-          sat_frac: {mean: 0.024853339873516234, max: 0.5241903066635132}
-          margin_min: [0.6594201326370239, 1.2645988464355469, 0.8485609292984009]
+          rms_late_mm: {mean: 4.443274998720881, p50: 4.310322692617774, p95: 6.821190426126122, p99: 8.843109346926212}
+          tilt_deg: {p95: 10.20203251838684, max: 16.71085548400879}
+          chatter: [0.05979729415048496, 0.12231903429346858, 0.013390150579652982]
+          sat_frac: {mean: 0.024899415293475613, max: 0.5237904787063599}
+          margin_min: [0.7538561820983887, 2.3457908630371094, 0.9704533815383911]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.06446881592273712, 0.13630452752113342, 0.0101107656955719]
+            sat_frac: 0.024914253503084183
+            max_tilt_deg: 16.643457412719727
+          tuned:
+            chatter: [0.059797294437885284, 0.12231903523206711, 0.013390150852501392]
+            sat_frac: 0.02489941567182541
+            max_tilt_deg: 16.71085548400879
       tanh:
         paper:
           flights: 512
@@ -107,12 +127,22 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 4.7880562347017985, p50: 4.672162001952529, p95: 7.245347299613058, p99: 9.079895624890922}
-          tilt_deg: {p95: 10.341844177246093, max: 16.701988220214844}
-          chatter: [0.08950214937794954, 0.1552089633551077, 0.0108142361168575]
-          sat_frac: {mean: 0.02486114930070471, max: 0.5213914513587952}
-          margin_min: [0.658200740814209, 1.4316482543945312, 0.8732657432556152]
+          rms_late_mm: {mean: 4.4667334368568845, p50: 4.324320703744888, p95: 6.892684753984212, p99: 8.885185988619922}
+          tilt_deg: {p95: 10.200220918655395, max: 16.710506439208984}
+          chatter: [0.059550829228101065, 0.12672312762151705, 0.013556497958234104]
+          sat_frac: {mean: 0.024922843447711784, max: 0.5197920799255371}
+          margin_min: [0.7536735534667969, 2.5054454803466797, 0.9903618097305298]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.06432604044675827, 0.1409846544265747, 0.010251577943563461]
+            sat_frac: 0.02486349269747734
+            max_tilt_deg: 16.642892837524414
+          tuned:
+            chatter: [0.059550829231739044, 0.12672312557697296, 0.013556498102843761]
+            sat_frac: 0.024922844022512436
+            max_tilt_deg: 16.710506439208984
     scenario2:
       sat:
         paper:
@@ -129,12 +159,22 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 408.29370031133294, p50: 408.2539975643158, p95: 409.1606482863426, p99: 409.2181146144867}
-          tilt_deg: {p95: 6.555958366394043, max: 6.618950366973877}
-          chatter: [0.06550999730825424, 0.0676463750169205, 0.003467607962193142]
+          rms_late_mm: {mean: 371.5180304716341, p50: 371.48813903331757, p95: 372.381953895092, p99: 372.43492513895035}
+          tilt_deg: {p95: 7.005484652519226, max: 7.065709590911865}
+          chatter: [0.02726340590743348, 0.02396426186169265, 0.005396144345468201]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [0.9478417038917542, 19.67605972290039, 2.5821969509124756]
+          margin_min: [1.0661485195159912, 20.08643341064453, 2.527446985244751]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.03332027792930603, 0.03502587229013443, 0.002870909869670868]
+            sat_frac: 0.0
+            max_tilt_deg: 6.021259307861328
+          tuned:
+            chatter: [0.027263406664133072, 0.023964261636137962, 0.005396144464612007]
+            sat_frac: 0.0
+            max_tilt_deg: 7.065709590911865
       tanh:
         paper:
           flights: 512
@@ -150,19 +190,99 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 408.293362299446, p50: 408.2537889480591, p95: 409.1724470257759, p99: 409.2271277308464}
-          tilt_deg: {p95: 6.524136042594909, max: 6.587576866149902}
-          chatter: [0.06174349983848515, 0.06472078080332722, 0.0034053541157845757]
+          rms_late_mm: {mean: 371.5292315464467, p50: 371.4982271194458, p95: 372.3987028002739, p99: 372.4521842598915}
+          tilt_deg: {p95: 6.986527013778686, max: 7.048062324523926}
+          chatter: [0.026868397166254, 0.02355330396494537, 0.005395277035859181]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [0.9488396644592285, 19.780075073242188, 2.5845189094543457]
+          margin_min: [1.0659772157669067, 20.01333999633789, 2.526702404022217]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.03294038027524948, 0.03465361148118973, 0.002866008086130023]
+            sat_frac: 0.0
+            max_tilt_deg: 6.009802341461182
+          tuned:
+            chatter: [0.026868395507335663, 0.023553304374217987, 0.005395276937633753]
+            sat_frac: 0.0
+            max_tilt_deg: 7.048062324523926
+    scenario3:
+      sat:
+        paper:
+          flights: 512
+          diverged: 134
+          divergence_ci95: [0.225518645748377, 0.30146780361955927]
+          rms_late_mm: {mean: 11.65083179215866, p50: 11.345190927386284, p95: 16.748178564012047, p99: 19.448274001479152}
+          tilt_deg: {p95: 12.632903909683227, max: 31.89920425415039}
+          chatter: [12.683481405651758, 12.734400277415281, 1.3247465655286477]
+          sat_frac: {mean: 0.018183202768562647, max: 0.2746901214122772}
+          margin_min: [-3.2477760314941406, -119.41204833984375, -3.7165136337280273]
+          bounds_hold: 0.07407407407407407
+        tuned:
+          flights: 512
+          diverged: 107
+          divergence_ci95: [0.17599824632674305, 0.24630487626196607]
+          rms_late_mm: {mean: 9.565495998587137, p50: 9.228707291185856, p95: 14.701653458178042, p99: 16.643227934837338}
+          tilt_deg: {p95: 12.59816722869873, max: 17.044679641723633}
+          chatter: [12.367193551711095, 13.31681092462422, 1.9868413471881254]
+          sat_frac: {mean: 0.027909823440383248, max: 0.3622550964355469}
+          margin_min: [-2.0055861473083496, -21.146663665771484, -5.275084495544434]
+          bounds_hold: 0.07160493827160494
+        paired:
+          flights: 374
+          paper:
+            chatter: [12.69773006439209, 12.747621536254883, 1.3266890048980713]
+            sat_frac: 0.01757371798157692
+            max_tilt_deg: 31.89920425415039
+          tuned:
+            chatter: [12.226069450378418, 13.215147018432617, 1.9762811660766602]
+            sat_frac: 0.02062811143696308
+            max_tilt_deg: 17.044679641723633
+      tanh:
+        paper:
+          flights: 512
+          diverged: 171
+          divergence_ci95: [0.29450183733367963, 0.37593954132430873]
+          rms_late_mm: {mean: 11.742270337226541, p50: 11.338704265654087, p95: 17.116554081439972, p99: 20.873977988958362}
+          tilt_deg: {p95: 12.851594924926758, max: 29.08963966369629}
+          chatter: [11.80602706282719, 11.899327229194977, 1.3088388207021697]
+          sat_frac: {mean: 0.015896280727668768, max: 0.18592563271522522}
+          margin_min: [-5.883184909820557, -173.72650146484375, -3.5492501258850098]
+          bounds_hold: 0.0967741935483871
+        tuned:
+          flights: 512
+          diverged: 133
+          divergence_ci95: [0.22367113196759586, 0.299438157149258]
+          rms_late_mm: {mean: 9.71913391399863, p50: 9.204992093145847, p95: 14.836111385375254, p99: 19.263205416500565}
+          tilt_deg: {p95: 12.750295066833495, max: 69.0990982055664}
+          chatter: [11.766452874860537, 12.508002035850586, 1.9865574882338732]
+          sat_frac: {mean: 0.02743177121814763, max: 0.3702518939971924}
+          margin_min: [-25.55811309814453, -3411.40087890625, -10.447713851928711]
+          bounds_hold: 0.11081794195250659
+        paired:
+          flights: 340
+          paper:
+            chatter: [11.804633140563965, 11.900345802307129, 1.308584451675415]
+            sat_frac: 0.015396193601191044
+            max_tilt_deg: 29.08963966369629
+          tuned:
+            chatter: [11.50584602355957, 12.277544975280762, 1.9501031637191772]
+            sat_frac: 0.017617659643292427
+            max_tilt_deg: 17.038284301757812
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario1: tilt': {passed: true, detail: 'max 16.70 deg, limit 25'}
-    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.43x, 1.12x, 1.05x the paper''s, limit 2x'}
+    'scenario1: tilt': {passed: true, detail: 'max 16.71 deg, limit 25 (the larger of 25 and the paper''s
+        16.64)'}
+    'scenario1: chattering': {passed: true, detail: 'U2..U4 0.93x, 0.90x, 1.32x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario2: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario2: tilt': {passed: true, detail: 'max 6.62 deg, limit 25'}
-    'scenario2: chattering': {passed: true, detail: 'U2..U4 1.97x, 1.93x, 1.21x the paper''s, limit 2x'}
+    'scenario2: tilt': {passed: true, detail: 'max 7.07 deg, limit 25 (the larger of 25 and the paper''s
+        6.02)'}
+    'scenario2: chattering': {passed: true, detail: 'U2..U4 0.82x, 0.68x, 1.88x the paper''s, limit 2x'}
     'scenario2: bounds': {passed: true, detail: hold on 100.00 % of flights}
+    'scenario3: divergence': {passed: true, detail: tuned 107 vs paper 134 of 512}
+    'scenario3: tilt': {passed: true, detail: 'max 17.04 deg, limit 31.9 (the larger of 25 and the paper''s
+        31.90)'}
+    'scenario3: chattering': {passed: true, detail: 'U2..U4 0.96x, 1.04x, 1.49x the paper''s, limit 2x'}
+    'scenario3: saturation': {passed: true, detail: mean 0.0206 vs paper 0.0176 + 0.02}
   gate_passed: true
