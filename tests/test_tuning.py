@@ -14,6 +14,7 @@ from tuning import constraints, cost, gate, optimize, training, uncertainty
 
 HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
 SETTLE = 0.5  # late window and failure onset (drawn in [0.5, 1.2] s) inside the flight
+LOSS = jax.jit(cost.loss, static_argnums=(0, 1))  # one compile per problem shape, not per call
 SPEC = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC),
                           scenarios.scenario1()[0])[0]
 
@@ -83,8 +84,9 @@ def test_gradient_matches_central_differences(problem, fd_grad, mode):
 
 def test_sat_law_gradient_matches_central_differences(field_problem):
     """`--law sat`: the loss through sat(z/ε) is piecewise smooth (a kink wherever |z| crosses ε),
-    and its reverse-mode gradient agrees with central differences, 16 variables, scenario 3
-    (where sensor noise drives z to ε and beyond, so the two laws differ)."""
+    and its reverse-mode gradient agrees with central differences, 16 variables, scenario 3. There
+    sensor noise drives z past ε, so the two laws fly differently: the paper's gains chatter more
+    in U3 with sat than with tanh on every flight."""
     cfg, cc, prob = make_problem("scenario3", law="sat")
     assert cfg.disc == "sat"
     gains = paper_gains()
@@ -92,9 +94,8 @@ def test_sat_law_gradient_matches_central_differences(field_problem):
     sat = ((cfg,), cc, (prob,), gains, theta)
     _, grad = optimize.make_value_and_grad(sat[0], cc, gains, "reverse")(theta, (prob,))
     assert _rel_err(grad, _fd_gradient(sat)) < 1e-4
-    tcfg, _, tprob = field_problem
-    _, tanh_grad = optimize.make_value_and_grad((tcfg,), cc, gains, "reverse")(theta, (tprob,))
-    assert abs(grad["eps"] - tanh_grad["eps"]) > 0.01 * abs(tanh_grad["eps"])
+    tanh_ref = field_problem[2].ref
+    assert np.all(prob.ref.chatter[:, 1] > 1.05 * tanh_ref.chatter[:, 1])
 
 
 def test_no_nan_gradient_in_tuning_box(problem):
@@ -229,7 +230,7 @@ def test_diverging_flights_are_counted_not_nan():
     gains = scenarios.baseline_gains()._replace(Ld=np.full(6, 4.0))
     cc = cost.CostConfig()
     prob = training.problem(cfg, cc, nominal, (), 0.0, 0, 2, gains)  # every reference flight
-    val, aux = jax.jit(cost.loss, static_argnums=(0, 1))((cfg,), cc, (prob,), gains)
+    val, aux = LOSS((cfg,), cc, (prob,), gains)
     assert np.isfinite(float(val)) and int(aux["n_diverged"]) == 2
     assert float(aux["objective"]) == cc.cap and float(aux["pen_bound"]) == 0.0
 
@@ -295,7 +296,7 @@ def test_bound_conditions_are_not_penalised_under_sensor_noise(field_problem):
     pens = {}
     for name in ("scenario1", "scenario3"):
         cfg, cc, prob = make_problem(name) if name == "scenario1" else field_problem
-        aux = cost.loss((cfg,), cc, (prob,), gains)[1]
+        aux = LOSS((cfg,), cc, (prob,), gains)[1]
         pens[name] = float(aux["pen_bound"])
         assert cost.bounds_apply(cfg) == (name == "scenario1")
     assert pens["scenario1"] > 1e3 and pens["scenario3"] == 0.0
@@ -320,7 +321,7 @@ def test_relative_penalties_compare_the_flights_neither_gain_set_lost(field_prob
     cut = jax.tree.map(lambda a: a[:1], (prob.plants, prob.keys, prob.ref._replace(J=None)))
     alone = prob._replace(plants=cut[0], keys=cut[1], ref=cut[2]._replace(J=prob.ref.J))
     gains = paper_gains()._replace(k=paper_gains().k * 1.2)
-    pen = [cost.loss((cfg,), cc, (p,), gains)[1] for p in (prob._replace(ref=ref), alone)]
+    pen = [LOSS((cfg,), cc, (p,), gains)[1] for p in (prob._replace(ref=ref), alone)]
     for k in ("pen_chatter", "pen_saturation"):
         assert float(pen[0][k]) == pytest.approx(float(pen[1][k]), rel=1e-5)
     assert float(pen[0]["pen_chatter"]) > 0.1
@@ -334,7 +335,7 @@ def test_saturation_penalty_aims_below_the_gates_limit(field_problem):
 
     def pen(max_sat, margin):
         cc = cost.CostConfig(max_saturation=max_sat, saturation_margin=margin)
-        return float(cost.loss((cfg,), cc, (prob,), gains)[1]["pen_saturation"])
+        return float(LOSS((cfg,), cc, (prob,), gains)[1]["pen_saturation"])
 
     with_margin = pen(0.02, 0.5)
     assert with_margin == pytest.approx(pen(0.01, 0.0), rel=1e-6)
@@ -347,6 +348,6 @@ def test_chatter_penalty_aims_below_the_gates_limit(problem):
     cfgs, _, probs, gains, _ = problem
     for margin in (0.0, 0.2):
         cc = cost.CostConfig(max_chatter=1.0, chatter_margin=margin, w_chatter=10.0)
-        aux = cost.loss(cfgs, cc, probs, gains)[1]
+        aux = LOSS(cfgs, cc, probs, gains)[1]
         assert float(aux["pen_chatter"]) == pytest.approx(10.0 * 3 * (1 / (1 - margin) - 1) ** 2,
                                                            rel=1e-5, abs=1e-9)
