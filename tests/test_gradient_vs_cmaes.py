@@ -205,8 +205,9 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
         assert run["steps"] >= 1
         last = run["trace"][-1]
         assert last["flight_s"] - last["charge"] <= 200.0  # every step began within the budget
-        if name != "L-BFGS":  # fixed prices: the budget holds (a line search may overrun it)
-            assert run["flight_s"] <= 200.0
+        if name not in ("L-BFGS", "Levenberg-Marquardt"):  # fixed prices: the budget holds
+            assert run["flight_s"] <= 200.0  # (a line search, or a new LM Jacobian after a
+            # refused step that reused the old one, costs more than the step before it)
         assert run["checkpoints"][0]["loss"] == paper  # every run starts at the paper's gains
         assert run["checkpoints"][-1]["train_loss"] <= run["trace"][0]["loss"]
     assert part["rho"]["vg"] > 1 and part["rho"]["jac"] > 1

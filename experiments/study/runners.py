@@ -159,7 +159,9 @@ class HandoffRun(Run):
 
 def race(runs, total: float, evaluate, eval_every: float, timer=time.perf_counter,
          progress=None) -> None:
-    """Step the run with the least budget spent while its next step fits `total`; a held-out
+    """Step the run with the least budget spent while its next step fits `total` (its expected
+    charge `next_cost`: exact for Adam and CMA-ES, whose steps have fixed prices; the last step's
+    charge for L-BFGS and LM, whose last step can therefore overrun `total`); a held-out
     checkpoint of each run's incumbent at 0, after each `eval_every` flight-s crossed, and at
     its end. `evaluate(x)` is cached on x: a point is evaluated once, whoever reached it."""
     cache = {}
