@@ -303,7 +303,7 @@ def setup(args):
         raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
     frame = airframe.overrides(args.airframe)
     scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame,
-                                             args.law)
+                                         args.law)
             for name in args.scenario + args.gate_scenario}
     base = resolve_gains(args.init, paper)
     for cfg, nominal, _, _ in scen.values():
@@ -393,7 +393,7 @@ def main(argv=None) -> int:
     passed = all(ok for _, ok, _ in checks)
     h0, hb = meta["history"][0], meta["history"][meta["best"]["step"]]
     provenance = dict(
-        run_id(args), disc_trained=args.law, validate=args.validate,
+        run_id(args), validate=args.validate,
         gate_scenario=list(args.gate_scenario),
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],
