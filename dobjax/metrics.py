@@ -130,12 +130,13 @@ def init(dtype=None) -> FlightStats:
 
 
 def make_update(model: Params, plant: Params, gains: Gains, sm: Smoothing, settle: float,
-                sample_dt: float):
+                sample_dt: float, emit: bool = False):
     """The per-sample reduction handed to `dobjax.fold`.
 
     `model` is what the controller believes (the set-point, h_j of the bounds, hover thrust);
     `plant` supplies the rotor limit. `sample_dt` is the logging interval: window edges are taken
-    half a sample early, since t = k·dt is inexact in float32.
+    half a sample early, since t = k·dt is inexact in float32. With `emit`, each sample also
+    yields its tracking error e (4,) inside the late window and 0 before it (what `sq_late` sums).
     """
     half = 0.5 * sample_dt
     u_hover = jnp.stack([model.m * model.g, 0.0, 0.0, 0.0])
@@ -172,7 +173,7 @@ def make_update(model: Params, plant: Params, gains: Gains, sm: Smoothing, settl
             bound=jnp.where(skip, jnp.maximum(acc.bound, v), acc.bound),
             bound_lse=lse_update(acc.bound_lse, v, tau_b, skip),
             n_sat=acc.n_sat + n_sat, sat_soft=acc.sat_soft + sat_soft,
-        ), None
+        ), (jnp.where(late, e, 0.0) if emit else None)
 
     return update
 
@@ -181,9 +182,20 @@ def flight_stats(cfg: Config, model: Params, plant: Params, gains: Gains, key,
                  settle: float = SETTLE, sm: Smoothing = Smoothing()):
     """Fly `plant` under a controller built on `model` (a plant–model mismatch when they differ),
     reduced on the fly to (FlightStats, diverged)."""
-    update = make_update(model, plant, gains, sm, settle, cfg.dt * cfg.log_every)
-    stats, _, diverged = fold(cfg, plant, gains, key, update, init(), model_params=model)
+    stats, _, diverged = _fly(cfg, model, plant, gains, key, settle, sm, emit=False)
     return stats, diverged
+
+
+def flight_errors(cfg: Config, model: Params, plant: Params, gains: Gains, key,
+                  settle: float = SETTLE, sm: Smoothing = Smoothing()):
+    """`flight_stats` and the late tracking error of every logged sample: (FlightStats,
+    e (n_log, 4) — 0 before `settle` —, diverged). Σ over samples of e_pos² is `sq_late[0]`."""
+    return _fly(cfg, model, plant, gains, key, settle, sm, emit=True)
+
+
+def _fly(cfg, model, plant, gains, key, settle, sm, emit):
+    update = make_update(model, plant, gains, sm, settle, cfg.dt * cfg.log_every, emit)
+    return fold(cfg, plant, gains, key, update, init(), model_params=model)
 
 
 def duration(stats: FlightStats, sample_dt: float):

@@ -81,13 +81,26 @@ def test_rosenbrock_reaches_its_minimum(name, steps):
 
 def test_lm_on_linear_residuals_is_one_gauss_newton_step():
     """With μ → 0 and linear r, one step lands on the minimiser: (AᵀA) δ = −Aᵀ r."""
-    method = curvature.lm(Quadratic(), None, None, mu0=1e-12)
+    method = curvature.lm(Quadratic(), None, None, mu0=1e-12, max_step=np.inf)
     theta = {"x": jnp.array([0.3, -0.2, 0.1])}
     state = method.init(theta)
     d, state = method.update({}, state, theta)
     np.testing.assert_allclose(theta["x"] + d["x"], X_LSQ, atol=1e-8)
     assert int(state.n_jac) == 1 and int(state.n_fwd) == 1
-    np.testing.assert_allclose(state.J, A)  # the Jacobian of linear residuals is A
+    r0 = A @ np.asarray(theta["x"]) - B  # linear residuals: J = A
+    np.testing.assert_allclose(state.A, A.T @ A)
+    np.testing.assert_allclose(state.g, A.T @ r0)
+    assert float(state.f) == pytest.approx(float(r0 @ r0))
+
+
+def test_lm_step_is_bounded_in_every_variable():
+    """The Gauss–Newton step from 0 is X_LSQ (largest component > 1); bounded at 0.25, LM's
+    first step is that step scaled to reach 0.25 in its largest component, whatever the
+    damping's scaling makes of a weakly seen variable."""
+    method = curvature.lm(Quadratic(), None, None, mu0=1e-12, max_step=0.25)
+    d, _ = method.update({}, method.init({"x": jnp.zeros(3)}), {"x": jnp.zeros(3)})
+    assert np.max(np.abs(X_LSQ)) > 1
+    np.testing.assert_allclose(d["x"], 0.25 * X_LSQ / np.max(np.abs(X_LSQ)), rtol=1e-8)
 
 
 def test_lbfgs_reuses_the_line_search_gradient():
@@ -111,7 +124,7 @@ def test_lbfgs_reuses_the_line_search_gradient():
 def test_lm_refused_step_raises_the_damping_and_reuses_the_jacobian():
     """Called again at the same θ (the safeguard refused the step), LM keeps J, multiplies μ by
     ν and returns the Marquardt step (AᵀA + μ diag AᵀA) δ = −Aᵀ(A θ − b) for that μ."""
-    method = curvature.lm(Quadratic(), None, None, mu0=0.5)
+    method = curvature.lm(Quadratic(), None, None, mu0=0.5, max_step=np.inf)
     theta = {"x": jnp.array([0.3, -0.2, 0.1])}
     _, s1 = method.update({}, method.init(theta), theta)
     d2, s2 = method.update({}, s1, theta)
@@ -130,6 +143,27 @@ def flight():
                                 "--no-progress", "--w-tilt", "10", "--max-tilt", "0.5"])
     scen, cc, cfgs, problems, paper, base = optimize.setup(args)
     return args, cc, cfgs, problems, base
+
+
+def test_residuals_square_to_the_loss_with_every_penalty_and_a_diverged_flight():
+    """‖r‖² = cost.loss where every penalty is active (bounds in scenario 1; tilt, chattering and
+    motor saturation in scenario 3, whose limits the tight flags below make bind) and some but
+    not all flights diverge (k × e^1.2): the penalties are compared on the flights neither gain
+    set lost, exactly as the loss does."""
+    args = optimize.parse_args(["--horizon", "1.5", "--settle", "0.5", "--seeds", "3",
+                                "--no-progress", "--scenario", "scenario1", "--scenario",
+                                "scenario3", "--law", "sat", "--max-tilt", "0.5", "--max-chatter",
+                                "0.5", "--max-saturation", "1e-3", "--safety", "0.9"])
+    _, cc, cfgs, problems, _, base = optimize.setup(args)
+    obj = curvature.Objective(tuple(cfgs), cc, optimize.to_gains)
+    theta = optimize.to_theta(base, False)
+    theta = dict(theta, k=theta["k"] + 1.2)
+    r, n_div = jax.jit(obj.residuals)(theta, problems, base)
+    val, aux = jax.jit(obj.loss)(theta, problems, base)
+    assert 0 < int(n_div) < 6 and int(n_div) == int(aux["n_diverged"])
+    for k in ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation"):
+        assert float(aux[k]) > 0, k
+    assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
 
 
 @pytest.mark.slow  # compiles a 16-tangent jacfwd of the closed loop
@@ -153,6 +187,12 @@ def test_residuals_square_to_the_tuning_loss(flight):
         fd = (res(unravel(x + e), problems, base)[0]
               - res(unravel(x - e), problems, base)[0]) / (2 * h)
         np.testing.assert_allclose(J[:, i], fd, rtol=1e-5, atol=1e-7 * float(jnp.abs(J).max()))
+    # one residual per logged sample: J sees every direction, not one per flight (2 here)
+    assert np.linalg.matrix_rank(np.asarray(J)) == x.shape[0]
+    f, A, g, _ = curvature.normal_equations(obj, theta, problems, base)
+    np.testing.assert_allclose(A, J.T @ J, rtol=1e-12)
+    np.testing.assert_allclose(g, J.T @ r, rtol=1e-12, atol=1e-14)
+    assert float(f) == pytest.approx(float(r @ r), rel=1e-12)
 
 
 @pytest.mark.slow

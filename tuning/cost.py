@@ -116,10 +116,11 @@ def sample_dt(cfg: Config) -> float:
 
 
 def batch_stats(cfg: Config, cc: CostConfig, model: Params, plants: Params, gains: Gains, keys,
-                settle):
-    """`metrics.flight_stats` vmapped over the plants' and keys' leading axis."""
+                settle, fly=metrics.flight_stats):
+    """`metrics.flight_stats` (or `fly`, e.g. `metrics.flight_errors`) vmapped over the plants'
+    and keys' leading axis."""
     def one(plant, key):
-        return metrics.flight_stats(cfg, model, plant, gains, key, settle, cc.smoothing)
+        return fly(cfg, model, plant, gains, key, settle, cc.smoothing)
 
     return jax.vmap(one)(plants, keys)
 
@@ -129,6 +130,12 @@ def raw_cost(cc: CostConfig, stats: metrics.FlightStats):
     n_late = jnp.maximum(stats.n_late, 1)
     return (stats.sq_late[..., 0] + cc.w_psi * stats.sq_late[..., 3]) / n_late \
         + cc.w_u * stats.effort / stats.n
+
+
+def flight_costs(cc: CostConfig, raw, diverged, ref: Reference):
+    """Each flight's relative cost: raw J / the paper's, capped smoothly at `cap`; `cap` if it
+    diverged."""
+    return jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(raw / ref.J / cc.cap))
 
 
 def chatter(cfg: Config, stats: metrics.FlightStats):
@@ -144,9 +151,9 @@ def aggregate(cc: CostConfig, J):
         cc.objective]
 
 
-def hinge(x, limit):
-    """Squared hinge (x / limit − 1)₊², elementwise."""
-    return jax.nn.relu(x / limit - 1.0) ** 2
+def over(x, limit):
+    """(x / limit − 1)₊ elementwise: a penalty's residual (the squared hinge is its square)."""
+    return jax.nn.relu(x / limit - 1.0)
 
 
 def reference(cfg: Config, cc: CostConfig, model: Params, plants: Params, paper: Gains, keys,
@@ -160,29 +167,55 @@ def reference(cfg: Config, cc: CostConfig, model: Params, plants: Params, paper:
                      ok)
 
 
-def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
-    """Objective + penalties of one problem, and its diagnostics."""
-    stats, diverged = batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
-                                  prob.settle)
-    J = raw_cost(cc, stats) / prob.ref.J
-    J = jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(J / cc.cap))
-    obj = aggregate(cc, J)
+class Term(NamedTuple):
+    """A penalty w Σ x² / n (`x` the hinge residuals (x/limit − 1)₊ or margin shortfalls)."""
+
+    w: float
+    x: jnp.ndarray
+    n: jnp.ndarray | float = 1.0
+
+    def value(self):
+        return self.w * (jnp.sum(self.x ** 2) / self.n)
+
+    def residuals(self):
+        """r with ‖r‖² = `value()`."""
+        return jnp.sqrt(self.w / self.n) * jnp.ravel(self.x)
+
+
+PENALTIES = ("bound", "tilt", "chatter", "saturation")
+
+
+def penalty_terms(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains, stats, diverged):
+    """The penalties that apply in this scenario (`Term`s by name), and the bound conditions'
+    relative margins (3,)."""
     sm = cc.smoothing
     ok = ~diverged  # a diverged flight is priced by the cap; its last moments would swamp these
     both = ok & prob.ref.ok  # the relative limits compare the two gain sets on the same flights
     r = 1.0 - metrics.smooth_bounds(stats, gains, sm, ok) / jnp.maximum(gains.l, 1e-6)
     ref_chatter = jnp.maximum(healthy_mean(prob.ref.chatter, both), 1e-9)
-    pen = dict(
-        bound=(cc.w_bound * jnp.sum(jax.nn.relu(cc.safety - r) ** 2) if bounds_apply(cfg)
-               else 0.0),
-        tilt=cc.w_tilt * healthy_mean(hinge(metrics.smooth_tilt(stats, sm), cc.max_tilt), ok),
-        chatter=cc.w_chatter * jnp.sum(hinge(healthy_mean(chatter(cfg, stats), both),
-                                             cc.chatter_limit * ref_chatter)),
-        saturation=(cc.w_saturation
-                    * hinge(healthy_mean(metrics.smooth_saturation(stats), both),
-                            healthy_mean(prob.ref.saturation, both) + cc.saturation_limit)
-                    if getattr(cfg, "actuator_limits", False) else 0.0),
+    terms = dict(
+        tilt=Term(cc.w_tilt, jnp.where(ok, over(metrics.smooth_tilt(stats, sm), cc.max_tilt), 0.0),
+                  jnp.maximum(jnp.sum(ok), 1)),
+        chatter=Term(cc.w_chatter, over(healthy_mean(chatter(cfg, stats), both),
+                                        cc.chatter_limit * ref_chatter)),
     )
+    if bounds_apply(cfg):
+        terms["bound"] = Term(cc.w_bound, jax.nn.relu(cc.safety - r))
+    if getattr(cfg, "actuator_limits", False):
+        terms["saturation"] = Term(cc.w_saturation, over(
+            healthy_mean(metrics.smooth_saturation(stats), both),
+            healthy_mean(prob.ref.saturation, both) + cc.saturation_limit))
+    return terms, r
+
+
+def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
+    """Objective + penalties of one problem, and its diagnostics."""
+    stats, diverged = batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
+                                  prob.settle)
+    J = flight_costs(cc, raw_cost(cc, stats), diverged, prob.ref)
+    obj = aggregate(cc, J)
+    terms, r = penalty_terms(cfg, cc, prob, gains, stats, diverged)
+    pen = {k: terms[k].value() if k in terms else 0.0 for k in PENALTIES}
     penalty = sum(pen.values())
     aux = dict(objective=obj, penalty=penalty, rel_margin=r, n_diverged=jnp.sum(diverged),
                **{f"pen_{k}": v for k, v in pen.items()})

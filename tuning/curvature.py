@@ -11,25 +11,32 @@ safeguard is the backstop, not the step-size control:
   and reused at the next step (`optax.value_and_grad_from_state`'s idea, with the point stored
   beside them so that a point the safeguard moved is never given a stale gradient).
 - **Levenberg–Marquardt** on the cost's least-squares structure: the loss of `tuning.cost.loss`
-  is exactly L(θ) = ‖r(θ)‖² with one residual per training flight,
-  r_i = √(w_i J_i), J_i the capped relative flight cost and w_i its weight in the mean/CVaR
-  aggregate (constant between changes of the worst-α set), and one per penalty term,
-  √w·(x/limit − 1)₊ (each squared hinge of `cost.problem_loss` is the square of such a term).
-  Step (JᵀJ + μ D) δ = −Jᵀr with D = diag(JᵀJ) (Marquardt's scaling: invariant to the units of
-  each log-gain), μ adapted by the gain ratio ϱ = (L − L(θ+δ)) / (L − ‖r + Jδ‖²) (Nielsen 1999:
-  μ ← μ·max(1/3, 1 − (2ϱ − 1)³) on success, μ ← μ·ν, ν ← 2ν on failure). Trial points cost one
-  forward pass each; the Jacobian is computed only at accepted points.
+  is exactly L(θ) = ‖r(θ)‖², with one residual per logged sample of every training flight and
+  tracking-error component — flight i's late error e_t scaled by √(w_i J_i / (raw_i n_late)),
+  J_i the capped relative flight cost, raw_i its raw value and w_i its weight in the mean/CVaR
+  aggregate (constant between changes of the worst-α set) — and one per penalty term,
+  √(w/n)·(x/limit − 1)₊ (`cost.Term`: each squared hinge of `cost.problem_loss` is a sum of such
+  squares). Step (JᵀJ + μ D) δ = −Jᵀr with D = diag(JᵀJ) (Marquardt's scaling: invariant to the
+  units of each log-gain), μ adapted by the gain ratio ϱ = (L − L(θ+δ)) / (L − ‖r + Jδ‖²)
+  (Nielsen 1999: μ ← μ·max(1/3, 1 − (2ϱ − 1)³) on success, μ ← μ·ν, ν ← 2ν on failure). Trial
+  points cost one forward pass each; the Jacobian is computed only at accepted points, and only
+  JᵀJ, Jᵀr and ‖r‖² leave its compiled program (`normal_equations`).
 
-  *Why `jax.jacfwd`*: a scenario has m = 2B + 6 residuals (B flight costs, B tilts, 3 chattering
-  channels, 3 bound conditions; + B with motor limits), m = 22 at the tuner's default B = 8, and
-  m grows with every scenario while n (16 or 28) does not. Forward mode gives all of J in one
-  vectorised pass of n tangents, with memory independent of the horizon (no checkpointed reverse
-  scan): J costs what the forward-mode *gradient* (`optimize --mode forward`) costs. Reverse mode
-  would need m cotangent sweeps through the checkpointed scan (`jacrev`), or one `jvp` + `vjp`
-  pair per CG iteration of an inexact Gauss–Newton solve. Measured on 8 flights of 30 s
-  (scenario 1, 16 variables, loaded 2-core CPU): a 16-tangent jacfwd of the loss took 38–54 s,
-  one reverse value_and_grad 78–84 s, a forward pass 1.1–1.3 s. With J in hand, JᵀJ (n × n) is
-  exact and the linear solve is free.
+  *Why per-sample residuals*: with one residual per flight, r_i = √(w_i J_i), J had rank B + the
+  active penalties (4 on the study's 4 flights, whatever the 16 or 28 variables), so the
+  Gauss–Newton model saw 4 directions and LM stalled (README: 1.279 → 1.138 in 16 steps). The
+  tracking error at each sample is the quantity that is close to linear in a small gain change;
+  its square root summed over a flight is not. With B flights of S late samples J has 4·B·S rows
+  and full column rank.
+
+  *Why `jax.jacfwd`*: m (≈ 4·B·S, 10⁵ and more) is far larger than n (16 or 28). Forward mode
+  gives all of J in one vectorised pass of n tangents, with memory independent of the horizon
+  (no checkpointed reverse scan): J costs about what the forward-mode *gradient*
+  (`optimize --mode forward`) costs. Reverse mode would need m cotangent sweeps (`jacrev`), or
+  one `jvp` + `vjp` pair per CG iteration of an inexact Gauss–Newton solve. Measured on 8
+  flights of 30 s (scenario 1, 16 variables, loaded 2-core CPU, one residual per flight then): a
+  16-tangent jacfwd of the loss took 38–54 s, one reverse value_and_grad 78–84 s, a forward pass
+  1.1–1.3 s. With JᵀJ in hand (n × n) the linear solve is free.
 
 The safeguard's value at θ comes from a forward pass (`vg` returns no gradient): derivatives are
 computed in `update`, only for points the safeguard accepted, by one compiled function each (the
@@ -180,32 +187,28 @@ def flight_weights(cc: cost.CostConfig, J):
 
 
 def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
-    """(r, n_diverged) of one problem with ‖r‖² = `cost.problem_loss`'s value: the flight costs
-    √(w_i J_i), then one residual per penalty term (bounds 49/65/80, tilt per flight, chattering
-    per channel, saturation per flight with motor limits)."""
-    stats, diverged = cost.batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
-                                       prob.settle)
-    J = cost.raw_cost(cc, stats) / prob.ref.J
-    J = jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(J / cc.cap))
-    B = J.shape[0]
-    sm = cc.smoothing
-    rel = 1.0 - metrics.smooth_bounds(stats, gains, sm) / jnp.maximum(gains.l, 1e-6)
+    """(r, n_diverged) of one problem with ‖r‖² = `cost.problem_loss`'s value.
 
-    def over(x, limit):  # the residual of `cost.hinge`: hinge = over²
-        return jax.nn.relu(x / limit - 1.0)
-
-    ref_chatter = cost.healthy_mean(prob.ref.chatter, prob.ref.ok)
-    parts = [
-        _safe_sqrt(flight_weights(cc, J) * J),
-        jnp.sqrt(cc.w_tilt / B) * over(metrics.smooth_tilt(stats, sm), cc.max_tilt),
-        jnp.sqrt(cc.w_chatter) * over(jnp.mean(cost.chatter(cfg, stats), axis=0),
-                                      cc.chatter_limit * ref_chatter),
-    ]
-    if cost.bounds_apply(cfg):
-        parts.append(jnp.sqrt(cc.w_bound) * jax.nn.relu(cc.safety - rel))
-    if getattr(cfg, "actuator_limits", False):
-        parts.append(jnp.sqrt(cc.w_saturation / B)
-                     * over(metrics.smooth_saturation(stats), cc.saturation_limit))
+    The flight costs are written as the squares they are: flight i's late tracking error at every
+    logged sample, e_pos and √w_ψ e_ψ, scaled by √(w_i J_i / (raw_i n_late)) (J_i the capped
+    relative cost, raw_i its raw value, w_i its weight in the aggregate), so Σ_t r² = w_i J_i; one
+    more residual per flight holds the effort term (w_u) or, for a diverged flight, √(w_i cap).
+    Then the penalties' residuals (`cost.penalty_terms`: bounds 49/65/80, tilt per flight,
+    chattering per channel, saturation with motor limits)."""
+    stats, err, diverged = cost.batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
+                                            prob.settle, fly=metrics.flight_errors)
+    raw = cost.raw_cost(cc, stats)
+    J = cost.flight_costs(cc, raw, diverged, prob.ref)
+    w = flight_weights(cc, J)
+    healthy = ~diverged & (raw > 0)
+    c = jnp.where(healthy, w * J / jnp.where(healthy, raw, 1.0), 0.0)  # (B,) Σ_t r² = c raw
+    per_sample = err * jnp.sqrt(jnp.asarray([[[1.0, 1.0, 1.0, cc.w_psi]]], err.dtype))
+    per_sample = per_sample * _safe_sqrt(c / jnp.maximum(stats.n_late, 1))[:, None, None]
+    per_flight = jnp.where(diverged, _safe_sqrt(w * cc.cap),
+                           _safe_sqrt(c * cc.w_u * stats.effort / stats.n))
+    terms, _ = cost.penalty_terms(cfg, cc, prob, gains, stats, diverged)
+    parts = [jnp.where(diverged[:, None, None], 0.0, per_sample).ravel(), per_flight]
+    parts += [terms[k].residuals() for k in cost.PENALTIES if k in terms]
     return jnp.concatenate(parts), jnp.sum(diverged)
 
 
@@ -219,9 +222,10 @@ def residuals(obj: Objective, theta, problems, base):
 
 
 class LmState(NamedTuple):
-    point: dict  # θ at which r, J were evaluated
-    r: jnp.ndarray  # (m,) residuals at `point`
-    J: jnp.ndarray  # (m, n) their Jacobian wrt the flattened θ
+    point: dict  # θ at which the normal equations were formed
+    f: jnp.ndarray  # () ‖r‖² at `point`
+    A: jnp.ndarray  # (n, n) JᵀJ at `point`, J = ∂r/∂x wrt the flattened θ
+    g: jnp.ndarray  # (n,) Jᵀr at `point`
     n_div: jnp.ndarray  # () diverged training flights at `point`
     mu: jnp.ndarray  # () damping μ (relative to diag JᵀJ)
     nu: jnp.ndarray  # () Nielsen's growth factor of μ after a failed trial
@@ -244,20 +248,28 @@ def jacobian(obj, theta, problems, base):
 jacobian_jit = jax.jit(jacobian, static_argnums=0)
 
 
-@functools.partial(jax.jit, static_argnums=(7, 8))
-def _lm_step(state: LmState, theta, r, J, n_div, fresh, problems, obj: Objective,
-             max_trials: int, base):
+@functools.partial(jax.jit, static_argnums=0)
+def normal_equations(obj, theta, problems, base):
+    """(‖r‖², JᵀJ, Jᵀr, n_diverged) at θ: all an LM step needs, J (one row per residual: per
+    logged sample of every flight) never leaves the compiled program."""
+    r, J, n_div = jacobian(obj, theta, problems, base)
+    return r @ r, J.T @ J, J.T @ r, n_div
+
+
+@functools.partial(jax.jit, static_argnums=(5, 6, 7))
+def _lm_step(state: LmState, theta, eqs, fresh, problems, obj: Objective, max_trials: int,
+             max_step: float, base):
     x, unravel = ravel_pytree(theta)
+    f0, A, g, n_div = eqs
     # back at the same point: the last step was refused (by the safeguard or by every trial)
     mu = jnp.where(fresh, state.mu, state.mu * state.nu)
     nu = jnp.where(fresh, state.nu, 2.0 * state.nu)
-    A, g = J.T @ J, J.T @ r
     D = jnp.maximum(jnp.diag(A), 1e-12 * jnp.max(jnp.diag(A)) + 1e-30)
-    f0 = r @ r
 
     def trial(c):
         mu, nu, _, _, k = c
         d = jnp.linalg.solve(A + mu * jnp.diag(D), -g)
+        d = d * jnp.minimum(1.0, max_step / jnp.max(jnp.abs(d)))  # a trust region in ∞-norm
         pred = -(2.0 * g @ d + d @ A @ d)  # ‖r‖² − ‖r + J d‖² > 0
         f1, aux = obj.loss(unravel(x + d), problems, base)
         gain = (f0 - f1) / pred
@@ -268,26 +280,30 @@ def _lm_step(state: LmState, theta, r, J, n_div, fresh, problems, obj: Objective
     init = (mu, nu, jnp.zeros_like(x), jnp.zeros((), bool), jnp.zeros((), jnp.int32))
     mu, nu, d, ok, k = jax.lax.while_loop(lambda c: ~c[3] & (c[4] < max_trials), trial, init)
     d = jnp.where(ok, d, 0.0)
-    return unravel(d), LmState(theta, r, J, n_div, mu, nu,
+    return unravel(d), LmState(theta, f0, A, g, n_div, mu, nu,
                                state.n_jac + fresh.astype(state.n_jac.dtype), state.n_fwd + k)
 
 
-def lm(obj: Objective, base, problems, mu0: float = 1e-2, max_trials: int = 6) -> Method:
-    """Levenberg–Marquardt with Marquardt scaling; at most `max_trials` forward passes per step."""
+def lm(obj: Objective, base, problems, mu0: float = 1e-2, max_trials: int = 6,
+       max_step: float = 1.0) -> Method:
+    """Levenberg–Marquardt with Marquardt scaling; at most `max_trials` forward passes per step,
+    and no variable moved by more than `max_step` in one step (log-gains: a factor e). Marquardt's
+    D = diag JᵀJ leaves a direction the flights hardly see almost undamped: without the bound,
+    a study run took one DOB gain to exp(−8265) (docs/tuning.md)."""
     def init(theta):
         x = ravel_pytree(theta)[0]
-        r = jax.eval_shape(lambda: obj.residuals(theta, problems, base)[0])
-        z = jnp.zeros((), jnp.int32)
+        z, n = jnp.zeros((), jnp.int32), x.shape[0]
         nowhere = jax.tree.map(lambda v: jnp.full_like(v, jnp.nan), theta)  # no θ equals it
-        return LmState(nowhere, jnp.zeros(r.shape, x.dtype), jnp.zeros(r.shape + x.shape, x.dtype),
-                       z, jnp.asarray(mu0, x.dtype), jnp.asarray(2.0, x.dtype), z, z)
+        return LmState(nowhere, jnp.zeros((), x.dtype), jnp.zeros((n, n), x.dtype),
+                       jnp.zeros(n, x.dtype), z, jnp.asarray(mu0, x.dtype),
+                       jnp.asarray(2.0, x.dtype), z, z)
 
     def update(_, state, theta):
         fresh = not _at(theta, state.point)
-        r, J, n_div = (jacobian_jit(obj, theta, problems, base) if fresh
-                       else (state.r, state.J, state.n_div))
-        return _lm_step(state, theta, r, J, n_div, jnp.asarray(fresh), problems, obj,
-                        max_trials, base)
+        eqs = (normal_equations(obj, theta, problems, base) if fresh
+               else (state.f, state.A, state.g, state.n_div))
+        return _lm_step(state, theta, eqs, jnp.asarray(fresh), problems, obj, max_trials,
+                        max_step, base)
 
     return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
 

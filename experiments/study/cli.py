@@ -158,9 +158,9 @@ def run_size(args, n_vars: int, cma_choice) -> dict:
     ex.stage(f"[{n_vars}] compiling")
     fns.timed("forward", lambda: fns.forward(p.x0))
     fns.timed("value_and_grad", lambda: fns.vg(fns.theta0, p.train))
-    fns.timed("jacobian", lambda: diagnostics.jacobian(p, p.x0))
+    fns.timed("jacobian", lambda: diagnostics.normal_equations(p, p.x0))
     rho = budget.measure({"vg": lambda: fns.vg(fns.theta0, p.train),
-                          "jac": lambda: diagnostics.jacobian(p, p.x0)},
+                          "jac": lambda: diagnostics.normal_equations(p, p.x0)},
                          lambda: fns.forward(p.x0), args.ratio_reps)
     ex.stage(f"[{n_vars}] rho_vg = {rho['rho']['vg']:.1f}, rho_J = {rho['rho']['jac']:.1f}")
     pre = None

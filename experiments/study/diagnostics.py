@@ -19,15 +19,14 @@ from jax.flatten_util import ravel_pytree
 from tuning import curvature, optimize
 
 
-def jacobian(p, x):
-    """(r, J) of the training residuals at the flattened point x (LM's compiled Jacobian)."""
-    r, J, _ = curvature.jacobian_jit(p.obj, p.unravel(jnp.asarray(x)), p.train, p.base)
-    return np.asarray(r), np.asarray(J)
+def normal_equations(p, x):
+    """JᵀJ of the training residuals at the flattened point x (LM's compiled program)."""
+    _, A, _, _ = curvature.normal_equations(p.obj, p.unravel(jnp.asarray(x)), p.train, p.base)
+    return np.asarray(A)
 
 
 def conditioning(p, x) -> dict:
-    _, J = jacobian(p, x)
-    ev = np.linalg.eigvalsh(J.T @ J)
+    ev = np.linalg.eigvalsh(normal_equations(p, x))
     top = float(ev[-1])
     return dict(eig_max=top, eig_min=float(ev[0]),
                 kappa=float(top / ev[0]) if ev[0] > 0 else None,
