@@ -94,13 +94,15 @@ def test_lm_on_linear_residuals_is_one_gauss_newton_step():
 
 
 def test_lm_step_is_bounded_in_every_variable():
-    """The Gauss–Newton step from 0 is X_LSQ (largest component > 1); bounded at 0.25, LM's
-    first step is that step scaled to reach 0.25 in its largest component, whatever the
-    damping's scaling makes of a weakly seen variable."""
+    """The Gauss–Newton step from 0 is X_LSQ (every component > 1 in size); bounded at 0.25,
+    LM's first step is that step clipped to ±0.25 in each variable (it still descends), and
+    the run still reaches the minimiser."""
     method = curvature.lm(Quadratic(), None, None, mu0=1e-12, max_step=0.25)
     d, _ = method.update({}, method.init({"x": jnp.zeros(3)}), {"x": jnp.zeros(3)})
-    assert np.max(np.abs(X_LSQ)) > 1
-    np.testing.assert_allclose(d["x"], 0.25 * X_LSQ / np.max(np.abs(X_LSQ)), rtol=1e-8)
+    assert np.min(np.abs(X_LSQ)) > 1
+    np.testing.assert_allclose(d["x"], 0.25 * np.sign(X_LSQ), rtol=1e-12)
+    tree, _ = _run(method, {"x": jnp.zeros(3)}, 20)
+    np.testing.assert_allclose(tree[2]["x"], X_LSQ, atol=1e-6)
 
 
 def test_lbfgs_reuses_the_line_search_gradient():

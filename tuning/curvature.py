@@ -268,12 +268,12 @@ def _lm_step(state: LmState, theta, eqs, fresh, problems, obj: Objective, max_tr
 
     def trial(c):
         mu, nu, _, _, k = c
-        d = jnp.linalg.solve(A + mu * jnp.diag(D), -g)
-        d = d * jnp.minimum(1.0, max_step / jnp.max(jnp.abs(d)))  # a trust region in ∞-norm
-        pred = -(2.0 * g @ d + d @ A @ d)  # ‖r‖² − ‖r + J d‖² > 0
+        # each variable bounded (a box trust region); the model must still predict descent
+        d = jnp.clip(jnp.linalg.solve(A + mu * jnp.diag(D), -g), -max_step, max_step)
+        pred = -(2.0 * g @ d + d @ A @ d)  # ‖r‖² − ‖r + J d‖²
         f1, aux = obj.loss(unravel(x + d), problems, base)
         gain = (f0 - f1) / pred
-        ok = jnp.isfinite(f1) & (gain > 0) & (aux["n_diverged"] <= n_div)
+        ok = jnp.isfinite(f1) & (pred > 0) & (gain > 0) & (aux["n_diverged"] <= n_div)
         mu_ok = mu * jnp.maximum(1.0 / 3.0, 1.0 - (2.0 * jnp.minimum(gain, 1.0) - 1.0) ** 3)
         return (jnp.where(ok, mu_ok, mu * nu), jnp.where(ok, 2.0, 2.0 * nu), d, ok, k + 1)
 
@@ -287,9 +287,11 @@ def _lm_step(state: LmState, theta, eqs, fresh, problems, obj: Objective, max_tr
 def lm(obj: Objective, base, problems, mu0: float = 1e-2, max_trials: int = 6,
        max_step: float = 1.0) -> Method:
     """Levenberg–Marquardt with Marquardt scaling; at most `max_trials` forward passes per step,
-    and no variable moved by more than `max_step` in one step (log-gains: a factor e). Marquardt's
-    D = diag JᵀJ leaves a direction the flights hardly see almost undamped: without the bound,
-    a study run took one DOB gain to exp(−8265) (docs/tuning.md)."""
+    and no variable moved by more than `max_step` in one step (log-gains: a factor e), each
+    clipped on its own. Marquardt's D = diag JᵀJ leaves a direction the flights hardly see almost
+    undamped: without the bound a study run took the roll-moment DOB gain L_d3 to exp(−8265),
+    switching that channel off; scaling the whole step down to the bound instead stalled LM (the
+    other variables then moved by 10⁻⁴)."""
     def init(theta):
         x = ravel_pytree(theta)[0]
         z, n = jnp.zeros((), jnp.int32), x.shape[0]
