@@ -32,7 +32,8 @@ def plot(parts: dict, path, title: str) -> None:
                 ax.plot([c[key] for c in r.checkpoints], [c["loss"] for c in r.checkpoints],
                         label=r.name, drawstyle="steps-post", **_style(r, i))
             ax.set_xlabel(xlabel)
-            ax.grid(True, alpha=0.3)
+            ax.set_yscale("log")  # the losses span 0.1 to 50: a held-out spike hides the rest
+            ax.grid(True, alpha=0.3, which="both")
         row[0].set_ylabel(f"{label}: held-out loss")
         row[0].legend(fontsize=8)
     fig.suptitle(title, fontsize=11)
