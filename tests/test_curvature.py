@@ -147,23 +147,23 @@ def flight():
     return args, cc, cfgs, problems, base
 
 
-def test_residuals_square_to_the_loss_with_motor_limits_and_a_diverged_flight():
-    """‖r‖² = cost.loss in scenario 3 where the tilt, chattering and saturation penalties are all
-    active (the tight flags below make them bind) and some but not all flights diverge
-    (k × e^1.2): the relative penalties compare the flights neither gain set lost, exactly as
-    the loss does. (The bound penalty: the next test.)"""
+def test_residuals_square_to_the_loss_with_every_penalty_and_a_diverged_flight():
+    """‖r‖² = cost.loss where every penalty is active (bounds in scenario 1; tilt, chattering and
+    motor saturation in scenario 3, whose limits the tight flags below make bind) and some but
+    not all flights diverge (k × e^1.2): the penalties are compared on the flights neither gain
+    set lost, exactly as the loss does."""
     args = optimize.parse_args(["--horizon", "1.5", "--settle", "0.5", "--seeds", "3",
-                                "--no-progress", "--scenario", "scenario3", "--law", "sat",
-                                "--max-tilt", "0.5", "--max-chatter", "0.5",
-                                "--max-saturation", "1e-3"])
+                                "--no-progress", "--scenario", "scenario1", "--scenario",
+                                "scenario3", "--law", "sat", "--max-tilt", "0.5", "--max-chatter",
+                                "0.5", "--max-saturation", "1e-3", "--safety", "0.9"])
     _, cc, cfgs, problems, _, base = optimize.setup(args)
     obj = curvature.Objective(tuple(cfgs), cc, optimize.to_gains)
     theta = optimize.to_theta(base, False)
     theta = dict(theta, k=theta["k"] + 1.2)
-    (r, n_div), (val, aux) = jax.jit(lambda th: (obj.residuals(th, problems, base),
-                                                 obj.loss(th, problems, base)))(theta)
-    assert 0 < int(n_div) < 3 and int(n_div) == int(aux["n_diverged"])
-    for k in ("pen_tilt", "pen_chatter", "pen_saturation"):
+    r, n_div = jax.jit(obj.residuals)(theta, problems, base)
+    val, aux = jax.jit(obj.loss)(theta, problems, base)
+    assert 0 < int(n_div) < 6 and int(n_div) == int(aux["n_diverged"])
+    for k in ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation"):
         assert float(aux[k]) > 0, k
     assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
 
@@ -171,7 +171,7 @@ def test_residuals_square_to_the_loss_with_motor_limits_and_a_diverged_flight():
 @pytest.mark.slow  # compiles a 16-tangent jacfwd of the closed loop
 def test_residuals_square_to_the_tuning_loss(flight):
     """‖r‖² = cost.loss with the tilt penalty active (limit 0.5°: every flight exceeds it), and
-    with the bound penalty too (margin 0.9); the Jacobian of r matches central differences."""
+    the Jacobian of r matches central differences."""
     args, cc, cfgs, problems, base = flight
     obj = curvature.Objective(cfgs, cc, optimize.to_gains)
     theta = optimize.to_theta(base, False)
@@ -181,11 +181,6 @@ def test_residuals_square_to_the_tuning_loss(flight):
     val, aux = jax.jit(obj.loss)(theta, problems, base)
     assert float(aux["pen_tilt"]) > 0
     assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
-    tight = curvature.Objective(cfgs, dataclasses.replace(cc, safety=0.9), optimize.to_gains)
-    (rb, _), (vb, ab) = jax.jit(lambda th: (tight.residuals(th, problems, base),
-                                            tight.loss(th, problems, base)))(theta)
-    assert float(ab["pen_bound"]) > 0
-    assert float(rb @ rb) == pytest.approx(float(vb), rel=1e-10)
     r, J, _ = curvature.jacobian_jit(obj, theta, problems, base)
     x, unravel = jax.flatten_util.ravel_pytree(theta)
     h = 1e-5
