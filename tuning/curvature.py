@@ -25,9 +25,8 @@ safeguard is the backstop, not the step-size control:
   *Why per-sample residuals*: with one residual per flight, r_i = √(w_i J_i), J had rank B + the
   active penalties (4 on the study's 4 flights, whatever the 16 or 28 variables), so the
   Gauss–Newton model saw 4 directions and LM stalled (the study at commit 8da6719: 1.279 → 1.138
-  in 16 steps). The
-  tracking error at each sample is the quantity that is close to linear in a small gain change;
-  its square root summed over a flight is not. With B flights of S late samples J has 4·B·S rows
+  in 16 steps). The tracking error at each sample is close to linear in a small gain change; the
+  square root of its mean over a flight is not. With B flights of S late samples J has 4·B·S rows
   and full column rank.
 
   *Why `jax.jacfwd`*: m (≈ 4·B·S, 10⁵ and more) is far larger than n (16 or 28). Forward mode
