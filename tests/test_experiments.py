@@ -267,3 +267,43 @@ def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
     assert head.tune_filters and head.saturation_margin == 0.5
     assert vars(args["field-tanh"]) == vars(head) | {"law": "tanh"}
     assert args["16var"].gate_scenario == ["scenario3"] and not args["16var"].tune_filters
+
+
+def test_divergence_causes_authority_is_the_failed_rotors_share_of_the_hover_thrust():
+    """The hover wrench U = (m g, 0, 0, 0) puts m g / 4 on each rotor of the simulator's mixer, so
+    ρ = λ T_max / (m g / 4) is 1 exactly where the failed rotor at its limit carries its share;
+    `binned` counts each flight once, the last bin closed."""
+    import jax.numpy as jnp
+
+    from dobjax import faults
+    from dobjax.params import Params
+    from experiments import divergence_causes as dc
+
+    p = Params()
+    np.testing.assert_allclose(faults.unmix(jnp.array([p.m * p.g, 0.0, 0.0, 0.0]), p),
+                               np.full(4, p.m * p.g / 4), rtol=1e-6)
+    draws = {"m": np.array([p.m, p.m]), "lam": np.array([0.5, 0.25]),
+             "thrust_max": np.array([p.m * p.g / 2, p.m * p.g / 2])}
+    np.testing.assert_allclose(dc.authority(draws, p.g), [1.0, 0.5])
+    d = np.array([True, False, True, True, False])
+    x = np.array([0.0, 0.5, 1.0, 2.0, 2.0])
+    assert dc.binned(d, x, (0.0, 1.0, 2.0)) == [(1, 2), (2, 3)]
+    assert dc.binned(d, x, (0.0, 1.0, np.inf)) == [(1, 2), (2, 3)]
+
+
+def test_divergence_causes_refuses_a_sweep_without_motor_limits(tmp_path):
+    """A scenario-1 flights.csv has no thrust_max or noise column: one clear error, exit 2."""
+    from tuning.flight_metrics import METRICS
+
+    csv = tmp_path / "flights.csv"
+    csv.write_text(",".join(["flight", "gains", "m", "lam", *METRICS, "diverged"]) + "\n"
+                   + ",".join(["0", "paper", "2.2", "0.6", *["0.01"] * len(METRICS), "false"])
+                   + "\n")
+    proc = subprocess.run([sys.executable, "-m", "experiments.divergence_causes", "--flights",
+                           str(csv), "--out", str(tmp_path / "out.md")], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [
+        "error: flights.csv has no 'thrust_max' column: fly a scenario with motor limits, "
+        "sensor noise and the failure (scenario3)"]
+    assert not (tmp_path / "out.md").exists()

@@ -1,0 +1,97 @@
+"""Why do scenario-3 flights diverge? A sweep's divergences split by the failed rotor's authority.
+
+    python -m experiments.divergence_causes [--flights results/sweep_scenario3/flights.csv]
+                                            [--out results/sweep_scenario3/divergence_causes.md]
+
+After the failure (eq 17) the front rotor of the '+' quad gives at most λ T_max. Hovering without
+spinning needs the pitch moment la (T1 − T3) = 0 and the yaw moment ∝ T1 − T2 + T3 − T4 = 0, so
+T1 = T3 and T1 + T3 = T2 + T4: with T1 + … + T4 = m g, every rotor carries m g / 4. The flight
+can hold its attitude and heading only if the authority
+
+    ρ = λ T_max / (m g / 4) ≥ 1,
+
+whatever the gains (wind and drag only add to what is needed). A sweep's flights.csv holds the
+drawn m, λ and T_max of each flight; this bins its divergences by ρ for every gains set flown and,
+among the flights with room to spare (ρ ≥ `--room`), by the sensor-noise scale.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from dobjax.params import Params
+from tuning.io import cli_errors, write_atomic
+from tuning.sweep_io import read_flights
+
+RHO_EDGES = (0.0, 1.0, 1.1, 1.2, 1.4, np.inf)
+NOISE_EDGES = (0.5, 1.0, 1.5, 2.0)
+
+
+def authority(draws: dict, g: float = Params().g) -> np.ndarray:
+    """ρ = λ T_max / (m g / 4) per flight: ≥ 1 is needed to hover with the failed rotor."""
+    return draws["lam"] * draws["thrust_max"] / (draws["m"] * g / 4.0)
+
+
+def binned(diverged: np.ndarray, x: np.ndarray, edges) -> list[tuple[int, int]]:
+    """(diverged, flights) in each bin [edges[i], edges[i+1]) of x; the last bin includes its end."""
+    out = []
+    for i, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
+        last = i == len(edges) - 2
+        s = (x >= lo) & ((x <= hi) if last else (x < hi))
+        out.append((int(diverged[s].sum()), int(s.sum())))
+    return out
+
+
+def _labels(edges) -> list[str]:
+    """Bin names as `binned` counts them: half-open, the last closed (or unbounded)."""
+    out = [f"[{lo:g}, {hi:g})" for lo, hi in zip(edges[:-2], edges[1:-1])]
+    lo, hi = edges[-2], edges[-1]
+    return out + [f"[{lo:g}, {hi:g}]" if np.isfinite(hi) else f"≥ {lo:g}"]
+
+
+def table(result, room: float) -> str:
+    draws = result.draws
+    for need in ("m", "lam", "thrust_max", "noise_scale"):
+        if need not in draws:
+            raise ValueError(f"flights.csv has no {need!r} column: fly a scenario with motor "
+                             "limits, sensor noise and the failure (scenario3)")
+    rho = authority(draws)
+    spare = rho >= room
+    head = ["| gains | diverged | " + " | ".join(f"ρ {b}" for b in _labels(RHO_EDGES)) + " | "
+            + " | ".join(f"ρ ≥ {room:g}, noise × {b}" for b in _labels(NOISE_EDGES)) + " |"]
+    head.append("|---" * (2 + len(RHO_EDGES) - 1 + len(NOISE_EDGES) - 1) + "|")
+    rows = []
+    for label, m in result.metrics.items():
+        d = np.asarray(m["diverged"], bool)
+        cells = [f"{k} / {n}" for k, n in binned(d, rho, RHO_EDGES)]
+        cells += [f"{k / n:.1%}" if n else "–"
+                  for k, n in binned(d[spare], draws["noise_scale"][spare], NOISE_EDGES)]
+        rows.append(f"| {label} | {d.sum()} / {d.size} | " + " | ".join(cells) + " |")
+    return "\n".join(head + rows)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m experiments.divergence_causes",
+                                 description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--flights", default="results/sweep_scenario3/flights.csv",
+                    help="a sweep's flights.csv")
+    ap.add_argument("--room", type=float, default=1.2,
+                    help="flights with authority ρ at least this are split by noise scale")
+    ap.add_argument("--out", default="results/sweep_scenario3/divergence_causes.md")
+    args = ap.parse_args(argv)
+    result = read_flights(args.flights)
+    text = (f"`python -m experiments.divergence_causes --flights {args.flights}`\n\n"
+            f"Divergences (diverged / flights) by the failed rotor's authority "
+            f"ρ = λ T_max / (m g / 4), and the divergence rate of the flights with ρ ≥ "
+            f"{args.room:g} by sensor-noise scale.\n\n" + table(result, args.room) + "\n")
+    write_atomic(args.out, text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli_errors(main))
