@@ -1,6 +1,7 @@
 """Which gain limits the tracking? One-at-a-time scaling of a gains set, flown on sweep flights.
 
     python -m experiments.sensitivity [--gains FILE] [--factor 1.5] [--seeds 16] [--horizon 50]
+                                      [--chain F1,F2,...] [--scenario3]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
 `--factor`: each k_i, l_i, L_d,i, ε, and the natural frequency ω_n of each command filter H1…H6
@@ -10,6 +11,11 @@ draws of the default spec, `--horizon` s, sat law) and of scenario 2 (rotor lag 
 through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the paper's gains on
 the same flights: scenario 1's late RMS position error (mean, p99, horizontal part), the largest
 chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out` (markdown).
+
+`--chain F1,F2,…` flies, instead of the one-at-a-time variants, the H2–H4 chain scaled by each
+factor: a line through the gains along the direction that buys scenario 1 the most. `--scenario3`
+also flies scenario 3 (field conditions) and adds its divergences and late RMS error: what the
+direction costs where the motors are limited and the sensors noisy.
 
 A local map, not an optimizer: it shows where the loop's bandwidth is bounded (a variant that
 diverges or chatters marks a cliff) and which way a tuner has room to go.
@@ -53,6 +59,12 @@ def variants(g: Gains, f: float) -> dict:
                                              for n, field, idx in which}
 
 
+def chain(g: Gains, factors) -> dict:
+    """{name: gains}: the paper's, `g`, and the H2–H4 chain of `g` scaled by each factor."""
+    return {"paper": None, "as given": g} | {f"H2-H4 w_n x{f:g}": scaled(g, "a", slice(1, 4), f)
+                                             for f in factors}
+
+
 def fly(name: str, gains_sets: dict, seeds: int, horizon: float) -> dict:
     """{variant: per-flight metrics} of `seeds` sweep flights of scenario `name` (sat law)."""
     cfg, nominal, paper = scenarios.get(name, horizon=horizon, disc="sat")
@@ -66,27 +78,46 @@ def _healthy(m: dict, col: str) -> np.ndarray:
     return np.asarray(m[col])[~np.asarray(m["diverged"], bool)]
 
 
-def row(name: str, s1: dict, s2: dict) -> dict:
-    """Ratios to the paper's gains (the "paper" entry) on the same flights."""
+def row(name: str, s1: dict, s2: dict, s3: dict | None = None) -> dict:
+    """Ratios to the paper's gains (the "paper" entry) on the same flights; with `s3`, its
+    divergences and its late RMS error on the flights neither gain set lost."""
     def rel(m, col, q):
         x = _healthy(m[name], col)
         return q(x) / q(_healthy(m["paper"], col)) if x.size else float("nan")
 
     p99 = lambda x: np.percentile(x, 99)  # noqa: E731
-    return dict(rms_mean=rel(s1, "rms_pos_m", np.mean), rms_p99=rel(s1, "rms_pos_m", p99),
-                rms_xy=rel(s1, "rms_xy_m", np.mean),
-                chatter_s1=max(rel(s1, c, np.mean) for c in CHATTER_COLS),
-                chatter_s2=max(rel(s2, c, np.mean) for c in CHATTER_COLS),
-                diverged=int(np.sum(s1[name]["diverged"]) + np.sum(s2[name]["diverged"])))
+    out = dict(rms_mean=rel(s1, "rms_pos_m", np.mean), rms_p99=rel(s1, "rms_pos_m", p99),
+               rms_xy=rel(s1, "rms_xy_m", np.mean),
+               chatter_s1=max(rel(s1, c, np.mean) for c in CHATTER_COLS),
+               chatter_s2=max(rel(s2, c, np.mean) for c in CHATTER_COLS),
+               diverged=int(np.sum(s1[name]["diverged"]) + np.sum(s2[name]["diverged"])))
+    if s3 is None:
+        return out
+    both = ~(np.asarray(s3[name]["diverged"], bool) | np.asarray(s3["paper"]["diverged"], bool))
+    rms = [np.asarray(s3[k]["rms_pos_m"])[both] for k in (name, "paper")]
+    return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])),
+                      s3_rms=rms[0].mean() / rms[1].mean() if both.any() else float("nan"))
 
 
-def table(rows: dict) -> str:
-    out = ["| variant | late RMS mean | late RMS p99 | horizontal RMS | chatter s1 | chatter s2 "
-           "| diverged |", "|---|---|---|---|---|---|---|"]
+def table(rows: dict, s3_paper: int | None = None) -> str:
+    """Markdown; with `s3_paper` (the paper gains' scenario-3 divergences) two scenario-3 columns."""
+    s3 = s3_paper is not None
+    head = ("| variant | late RMS mean | late RMS p99 | horizontal RMS | chatter s1 | chatter s2 "
+            "| diverged s1 + s2 |" + (f" s3 diverged (paper {s3_paper}) | s3 late RMS mean |"
+                                      if s3 else ""))
+    out = [head, "|---" * (head.count("|") - 1) + "|"]
     out += [f"| {k} | {r['rms_mean']:.3f} | {r['rms_p99']:.3f} | {r['rms_xy']:.3f} | "
             f"{r['chatter_s1']:.2f} | {r['chatter_s2']:.2f} | {r['diverged']} |"
+            + (f" {r['s3_diverged']} | {r['s3_rms']:.3f} |" if s3 else "")
             for k, r in rows.items()]
     return "\n".join(out)
+
+
+def _factors(text: str) -> list[float]:
+    try:
+        return [float(f) for f in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a comma-separated list of numbers: {text!r}")
 
 
 def main(argv=None) -> int:
@@ -98,19 +129,25 @@ def main(argv=None) -> int:
     ap.add_argument("--factor", type=float, default=1.5, help="scale of each variant")
     ap.add_argument("--seeds", type=int, default=16, help="flights per scenario")
     ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s]")
+    ap.add_argument("--chain", type=_factors, default=None, metavar="F1,F2,...",
+                    help="fly the H2-H4 chain scaled by each factor instead of one-at-a-time")
+    ap.add_argument("--scenario3", action="store_true", help="also fly scenario 3")
     ap.add_argument("--out", default="results/sensitivity.md", help="markdown table")
     args = ap.parse_args(argv)
-    if not (args.factor > 0 and np.isfinite(args.factor)) or args.seeds < 1:
-        raise ValueError("--factor must be positive and finite, --seeds at least 1")
+    factors = [args.factor] + (args.chain or [])
+    if not all(f > 0 and np.isfinite(f) for f in factors) or args.seeds < 1:
+        raise ValueError("--factor and --chain must be positive and finite, --seeds at least 1")
     gains = resolve_gains(args.gains, paper_gains())
-    sets = variants(gains, args.factor)
+    sets = chain(gains, args.chain) if args.chain else variants(gains, args.factor)
     m1 = fly("scenario1", sets, args.seeds, args.horizon)
     m2 = fly("scenario2", sets, args.seeds, args.horizon)
+    m3 = fly("scenario3", sets, args.seeds, args.horizon) if args.scenario3 else None
     command = " ".join(["python -m experiments.sensitivity", *(sys.argv[1:] if argv is None
                                                                 else argv)])
     text = (f"`{command}`\n\nAround {args.gains}; ratios to the paper's gains on the same "
             f"{args.seeds} flights per scenario ({args.horizon:g} s, sat law).\n\n"
-            + table({k: row(k, m1, m2) for k in sets if k != "paper"}) + "\n")
+            + table({k: row(k, m1, m2, m3) for k in sets if k != "paper"},
+                    None if m3 is None else int(np.sum(m3["paper"]["diverged"]))) + "\n")
     write_atomic(args.out, text)
     print(text)
     return 0

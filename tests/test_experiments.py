@@ -307,3 +307,15 @@ def test_divergence_causes_refuses_a_sweep_without_motor_limits(tmp_path):
         "error: flights.csv has no 'thrust_max' column: fly a scenario with motor limits, "
         "sensor noise and the failure (scenario3)"]
     assert not (tmp_path / "out.md").exists()
+
+
+def test_sensitivity_chain_scales_the_h2_h4_filters_together_by_each_factor():
+    from experiments import sensitivity
+
+    g = paper_gains()
+    v = sensitivity.chain(g, [1.5, 2.0])
+    assert list(v) == ["paper", "as given", "H2-H4 w_n x1.5", "H2-H4 w_n x2"]
+    a0 = np.asarray(g.a)
+    np.testing.assert_allclose(v["H2-H4 w_n x1.5"].a[1:4], a0[1:4] * [2.25, 1.5])
+    np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
+    np.testing.assert_allclose(v["H2-H4 w_n x2"].k, g.k)
