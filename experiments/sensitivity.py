@@ -1,7 +1,7 @@
 """Which gain limits the tracking? One-at-a-time scaling of a gains set, flown on sweep flights.
 
     python -m experiments.sensitivity [--gains FILE] [--factor 1.5] [--seeds 16] [--horizon 50]
-                                      [--chain F1,F2,...] [--scenario3]
+                                      [--only NAME,...] [--chain F1,F2,...] [--scenario3]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
 `--factor`: each k_i, l_i, L_d,i, ε, and the natural frequency ω_n of each command filter H1…H6
@@ -12,6 +12,7 @@ through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the 
 the same flights: scenario 1's late RMS position error (mean, p99, horizontal part), the largest
 chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out` (markdown).
 
+`--only k5,Ld5` keeps the one-at-a-time variants of those gains (names as in the table).
 `--chain F1,F2,…` flies, instead of the one-at-a-time variants, the H2–H4 chain scaled by each
 factor: a line through the gains along the direction that buys scenario 1 the most. `--scenario3`
 also flies scenario 3 (field conditions) and adds its divergences and late RMS error: what the
@@ -129,6 +130,8 @@ def main(argv=None) -> int:
     ap.add_argument("--factor", type=float, default=1.5, help="scale of each variant")
     ap.add_argument("--seeds", type=int, default=16, help="flights per scenario")
     ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s]")
+    ap.add_argument("--only", type=lambda t: t.split(","), default=None, metavar="NAME,...",
+                    help="keep only these one-at-a-time variants (e.g. k5,Ld5,H2-H4 w_n)")
     ap.add_argument("--chain", type=_factors, default=None, metavar="F1,F2,...",
                     help="fly the H2-H4 chain scaled by each factor instead of one-at-a-time")
     ap.add_argument("--scenario3", action="store_true", help="also fly scenario 3")
@@ -139,6 +142,12 @@ def main(argv=None) -> int:
         raise ValueError("--factor and --chain must be positive and finite, --seeds at least 1")
     gains = resolve_gains(args.gains, paper_gains())
     sets = chain(gains, args.chain) if args.chain else variants(gains, args.factor)
+    if args.only:
+        keep = {f"{n} x{args.factor:g}" for n in args.only}
+        if missing := keep - set(sets):
+            raise ValueError(f"--only: no variant {sorted(missing)[0]!r} (names: k1..k6, l2, l4, "
+                             "l6, Ld1..Ld6, eps, H1 w_n..H6 w_n, H2-H4 w_n)")
+        sets = {k: v for k, v in sets.items() if k in ("paper", "as given") or k in keep}
     m1 = fly("scenario1", sets, args.seeds, args.horizon)
     m2 = fly("scenario2", sets, args.seeds, args.horizon)
     m3 = fly("scenario3", sets, args.seeds, args.horizon) if args.scenario3 else None

@@ -319,3 +319,10 @@ def test_sensitivity_chain_scales_the_h2_h4_filters_together_by_each_factor():
     np.testing.assert_allclose(v["H2-H4 w_n x1.5"].a[1:4], a0[1:4] * [2.25, 1.5])
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
     np.testing.assert_allclose(v["H2-H4 w_n x2"].k, g.k)
+
+
+def test_sensitivity_only_refuses_an_unknown_variant_before_flying():
+    from experiments import sensitivity
+
+    with pytest.raises(ValueError, match="no variant 'Ld7 x2'"):
+        sensitivity.main(["--factor", "2", "--only", "Ld5,Ld7", "--seeds", "1"])
