@@ -1,7 +1,7 @@
 """Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
-        [--out results/benchmarks/gradients.txt]
+        [--no-checkpoint] [--out results/benchmarks/gradients.txt]
 
 The loss is the mean over seeds of one flight's mean squared position error (x, y, z against the
 set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
@@ -10,7 +10,9 @@ lowered (`jax.jit(f).lower`, tracing and autodiff) and compiled (`.compile()`, X
 cold into an empty persistent compilation cache, then warm (`jax.clear_caches()`, lowered and
 compiled again, so XLA's part is read from that cache). Run time is the best of `--repeat` calls of
 the compiled program; the value_and_grad figures are also given as a ratio to the forward pass of
-the same size in this run. Memory is XLA's analysis of the compiled program (arguments + outputs +
+the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.checkpoint` off (the
+reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
+or saves at each size. Memory is XLA's analysis of the compiled program (arguments + outputs +
 temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
 """
 
@@ -37,11 +39,11 @@ class Program:
     exe: object
 
 
-def tracking_loss(horizon: float):
+def tracking_loss(horizon: float, checkpoint: bool = True):
     """(loss(gains, keys), gains): scenario 1 with tanh, the mean squared position error."""
     from dobjax import fold, scenarios
 
-    cfg, params, gains = scenarios.scenario1(horizon=horizon, disc="tanh")
+    cfg, params, gains = scenarios.scenario1(horizon=horizon, disc="tanh", checkpoint=checkpoint)
     target = jnp.concatenate([jnp.asarray(params.x1d), jnp.asarray(params.x5d)[:1]])
 
     def update(acc, smp):
@@ -114,6 +116,8 @@ def main(argv=None) -> None:
     ap.add_argument("--memory", nargs="*", default=["50x256"],
                     help="horizon x seeds to compile for memory only (default 50x256)")
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
+    ap.add_argument("--no-checkpoint", action="store_true",
+                    help="also time value_and_grad without checkpointing")
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
@@ -142,6 +146,11 @@ def main(argv=None) -> None:
         vg = build(jax.value_and_grad(loss), gains, keys)
         t_vg = best_time(vg.exe, gains, keys, repeat=args.repeat)
         say(line(horizon, seeds, "value_and_grad", vg, t_vg, t_fwd))
+        if args.no_checkpoint:
+            loss_nc, _ = tracking_loss(horizon, checkpoint=False)
+            nc = build(jax.value_and_grad(loss_nc), gains, keys)
+            t_nc = best_time(nc.exe, gains, keys, repeat=args.repeat)
+            say(line(horizon, seeds, "v&g no ckpt", nc, t_nc, t_fwd))
     for horizon, seeds in memory:
         loss, gains = tracking_loss(horizon)
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
