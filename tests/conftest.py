@@ -3,6 +3,7 @@
 import os
 
 import jax
+import pytest
 
 # No persistent compilation cache in tests: command lines run in-process here and their
 # `tuning.io.configure_jax` would switch it on for the rest of the session (subprocesses inherit
@@ -15,3 +16,13 @@ jax.config.update("jax_numpy_rank_promotion", "raise")
 # One CPU device, as JAX starts by default: command lines run in-process here, and their
 # `tuning.io.configure_jax` would otherwise start one per core for the whole session.
 jax.config.update("jax_num_cpu_devices", 1)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _free_compiled_programs():
+    """Drop JAX's compiled programs after each test file. Every XLA CPU executable holds its own
+    memory mappings, and a worker that keeps the programs of a few hundred tests passes the
+    kernel's limit (vm.max_map_count, 65530 here: 27 tests left 12 k); XLA then aborts inside
+    the next compile, with no message."""
+    yield
+    jax.clear_caches()
