@@ -60,9 +60,8 @@ def table(result, room: float) -> str:
                              "limits, sensor noise and the failure (scenario3)")
     rho = authority(draws)
     spare = rho >= room
-    head = ["| gains | diverged | " + " | ".join(f"ρ {b}" for b in _labels(RHO_EDGES)) + " | "
-            + " | ".join(f"ρ ≥ {room:g}, noise × {b}" for b in _labels(NOISE_EDGES)) + " |"]
-    head.append("|---" * (2 + len(RHO_EDGES) - 1 + len(NOISE_EDGES) - 1) + "|")
+    head = ("| gains | diverged | " + " | ".join(f"ρ {b}" for b in _labels(RHO_EDGES)) + " | "
+            + " | ".join(f"ρ ≥ {room:g}, noise × {b}" for b in _labels(NOISE_EDGES)) + " |")
     rows = []
     for label, m in result.metrics.items():
         d = np.asarray(m["diverged"], bool)
@@ -70,7 +69,7 @@ def table(result, room: float) -> str:
         cells += [f"{k / n:.1%}" if n else "–"
                   for k, n in binned(d[spare], draws["noise_scale"][spare], NOISE_EDGES)]
         rows.append(f"| {label} | {d.sum()} / {d.size} | " + " | ".join(cells) + " |")
-    return "\n".join(head + rows)
+    return "\n".join([head, "|---" * (head.count("|") - 1) + "|", *rows])
 
 
 def main(argv=None) -> int:

@@ -143,10 +143,12 @@ def main(argv=None) -> int:
     gains = resolve_gains(args.gains, paper_gains())
     sets = chain(gains, args.chain) if args.chain else variants(gains, args.factor)
     if args.only:
+        if args.chain:
+            raise ValueError("--only picks one-at-a-time variants; --chain has none")
         keep = {f"{n} x{args.factor:g}" for n in args.only}
         if missing := keep - set(sets):
-            raise ValueError(f"--only: no variant {sorted(missing)[0]!r} (names: k1..k6, l2, l4, "
-                             "l6, Ld1..Ld6, eps, H1 w_n..H6 w_n, H2-H4 w_n)")
+            names = ", ".join(k.rsplit(" x", 1)[0] for k in list(sets)[2:])
+            raise ValueError(f"--only: no variant {sorted(missing)[0]!r} (names: {names})")
         sets = {k: v for k, v in sets.items() if k in ("paper", "as given") or k in keep}
     m1 = fly("scenario1", sets, args.seeds, args.horizon)
     m2 = fly("scenario2", sets, args.seeds, args.horizon)
