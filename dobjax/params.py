@@ -100,7 +100,7 @@ class Config:
     failure: bool = True  # partial rotor failure (eq 17)
     rotor_lag: bool = False  # first-order rotor lag (scenario 2)
     noise_every: int = 10  # Dryden noise sample time in steps (Ts = 0.01 s at dt = 1e-3)
-    checkpoint: bool = True  # rematerialise the time scans in reverse mode (memory ~√T)
+    checkpoint: bool = True  # rematerialise the time scans and RK4 stages in reverse mode
     actuator_limits: bool = False  # rotor thrusts limited to [0, thrust_max] (faults.actuate)
     control_rate: float = 0.0  # controller sample rate [Hz]; 0: continuous, inside every RK4 stage
     control_delay: int = 0  # computation delay [control samples], with a control rate

@@ -156,7 +156,8 @@ def control_sample(s: State, hold: Hold, j, key, cfg: Config, params: Params, ga
         U, dc, dhat = controller.control(Y, c, gains, model, cfg)
         return dc, (U, dhat)
 
-    ctrl, (U, dhat) = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt, has_aux=True)
+    ctrl, (U, dhat) = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt, has_aux=True,
+                          remat=cfg.checkpoint)
     return s._replace(ctrl=ctrl), Hold(jnp.concatenate([hold.queue[1:], U[None]]), Y, dhat)
 
 
@@ -177,15 +178,21 @@ def _axpy(a, x, y):
 RK4_TABLEAU = ((0.0, 1 / 6), (0.5, 1 / 3), (0.5, 1 / 3), (1.0, 1 / 6))
 
 
-def rk4(fun, t, s, dt, has_aux: bool = False):
+def rk4(fun, t, s, dt, has_aux: bool = False, remat: bool = False):
     """One classical Runge–Kutta step of ṡ = fun(t, s).
 
     The first stage is evaluated inline, the other three as one `lax.scan` over `RK4_TABLEAU`:
     the compiled program holds two copies of `fun` instead of four (measured: faster to compile
     and to run than either). With `has_aux`, fun returns (ṡ, aux) and rk4 returns (s_new, the aux
     of the first stage, i.e. at (t, s)), which costs the later stages nothing.
+    With `remat`, each stage is under `jax.checkpoint`: the reverse pass keeps a stage's inputs
+    and recomputes `fun`'s intermediates where they are needed, instead of storing each of them
+    per stage and step (on CPU every stored intermediate is a kernel of its own both ways; in
+    benchmarks/gradients.py this made value_and_grad 1.5× faster and its compile 1.4× faster).
+    Call it inside a scan (as `fold` does): the checkpoint leaves CSE to the scan.
     """
     f = fun if has_aux else (lambda t_, x: (fun(t_, x), None))
+    f = jax.checkpoint(f, prevent_cse=False) if remat else f
 
     def stage(carry, cb):
         incr, k = carry
@@ -264,10 +271,11 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
         """One RK4 step from step k, its outputs at (k dt, s); with discrete control, the sample
         due at its end."""
         if not every:
-            s, out = rk4(lambda t, x: fields(t, x, hold, n, k), k * dt, s, dt, has_aux=True)
+            s, out = rk4(lambda t, x: fields(t, x, hold, n, k), k * dt, s, dt, has_aux=True,
+                         remat=cfg.checkpoint)
             return s, hold, out
         plant, out = rk4(lambda t, x: fields(t, x, hold, n, k), k * dt, s._replace(ctrl=()), dt,
-                         has_aux=True)
+                         has_aux=True, remat=cfg.checkpoint)
         j, due = (k + 1) // every, (k + 1) % every == 0  # k is not batched: a real branch
         s, hold = jax.lax.cond(due, lambda a, h: control_sample(a, h, j, key, cfg, params, gains,
                                                                  model),
