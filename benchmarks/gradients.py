@@ -1,7 +1,7 @@
 """Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
-        [--no-checkpoint] [--out results/benchmarks/gradients.txt]
+        [--no-checkpoint] [--per-step 16 64 256 1024] [--out results/benchmarks/gradients.txt]
 
 The loss is the mean over seeds of one flight's mean squared position error (x, y, z against the
 set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
@@ -14,6 +14,10 @@ the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.ch
 reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
 or saves at each size. Memory is XLA's analysis of the compiled program (arguments + outputs +
 temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
+`--per-step B …` times one RK4 step of scenario 1's closed loop alone, vmapped over B flights
+(a scan of 300 steps, on one device): the forward step against `jax.vjp` of it (primal, linearise,
+transpose), with its stages stored (`rk4(remat=False)`) and recomputed (`remat=True`). Where that
+ratio falls as B grows, the reverse pass is paying per kernel launched, not per flop.
 """
 
 from __future__ import annotations
@@ -84,6 +88,43 @@ def best_time(exe, *args, repeat: int) -> float:
     return best
 
 
+def step_costs(batch: int, steps: int, repeat: int) -> tuple[float, float, float]:
+    """Seconds per RK4 step over `batch` flights: forward, vjp with stored stages, vjp with
+    recomputed stages (best of `repeat` scans of `steps` steps)."""
+    from dobjax import scenarios, sim
+
+    cfg, params, gains = scenarios.scenario1(horizon=1.0, disc="tanh")
+    gains = jax.tree.map(jnp.asarray, gains)
+    s0 = jax.tree.map(lambda x: jnp.broadcast_to(x, (batch,) + x.shape),
+                      sim.initial_state(cfg, params, gains, params))
+    noise = jnp.zeros(3)
+
+    def flown(g, s, remat=False):
+        def one(x):
+            def field(t, y):
+                return sim.vector_field(t, y, noise, 0.0, cfg, params, g, params)
+            return sim.rk4(field, 0.0, x, cfg.dt, has_aux=True, remat=remat)[0]
+        return jax.vmap(one)(s)
+
+    def forward(g, s):
+        return jax.lax.scan(lambda c, _: (flown(g, c), None), s, None, length=steps)[0]
+
+    def reverse(g, s, remat):
+        def body(carry, _):
+            x, acc = carry
+            out, pull = jax.vjp(lambda g_, x_: flown(g_, x_, remat), g, x)
+            dg, dx = pull(out)  # the step's own output as cotangent: any full one will do
+            return (jax.tree.map(lambda a: 1e-3 * a, dx), jax.tree.map(jnp.add, acc, dg)), None
+        return jax.lax.scan(body, (s, jax.tree.map(jnp.zeros_like, g)), None, length=steps)[0]
+
+    times = []
+    for fn in (forward, lambda g, s: reverse(g, s, False), lambda g, s: reverse(g, s, True)):
+        exe = jax.jit(fn).lower(gains, s0).compile()
+        jax.block_until_ready(exe(gains, s0))
+        times.append(best_time(exe, gains, s0, repeat=repeat) / steps)
+    return tuple(times)
+
+
 def parse_sizes(flag: str, texts) -> list[tuple[float, int]]:
     """['10x64', …] → [(10.0, 64), …]: horizon [s] x seeds, both positive; else ValueError."""
     sizes = []
@@ -118,10 +159,14 @@ def main(argv=None) -> None:
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
     ap.add_argument("--no-checkpoint", action="store_true",
                     help="also time value_and_grad without checkpointing")
+    ap.add_argument("--per-step", type=int, nargs="*", default=[], metavar="B",
+                    help="also time one RK4 step's forward and vjp at these batches")
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
     check_flags(args, positive=("repeat",))
+    if any(b <= 0 for b in args.per_step):
+        raise ValueError(f"--per-step batches must be positive, got {args.per_step}")
     sizes, memory = parse_sizes("--sizes", args.sizes), parse_sizes("--memory", args.memory)
     cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
     jax.config.update("jax_compilation_cache_dir", cache.name)
@@ -156,6 +201,13 @@ def main(argv=None) -> None:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         say(line(horizon, seeds, "value_and_grad", build(jax.value_and_grad(loss), gains, keys))
             + "  (compiled, not run)")
+    if args.per_step:
+        say("one RK4 step, vmapped, 1 device: [us per step]; vjp = primal + linearise + transpose")
+        say(f"{'batch':>5} | {'forward':>8} {'vjp':>8} {'x fwd':>6} | {'vjp remat':>9} {'x fwd':>6}")
+    for batch in args.per_step:
+        fwd, stored, remat = step_costs(batch, steps=300, repeat=args.repeat)
+        say(f"{batch:5d} | {fwd * 1e6:8.1f} {stored * 1e6:8.1f} {stored / fwd:6.2f} | "
+            f"{remat * 1e6:9.1f} {remat / fwd:6.2f}")
     say(f"after: {load()}")
     cache.cleanup()
     if args.out:

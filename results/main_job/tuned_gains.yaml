@@ -1,7 +1,7 @@
-k: [1.5662477016448975, 5.955653667449951, 16.120380401611328, 25.533527374267578, 1.4817436933517456,
-  2.959991693496704]
-l: [0.9924668073654175, 23.410884857177734, 2.9889419078826904]
-Ld: [6.0304765701293945, 5.970530033111572, 3.387094497680664, 4.509353160858154, 5.956808090209961, 5.960443496704102]
+k: [1.5662469863891602, 5.955655097961426, 16.120376586914062, 25.53363037109375, 1.4817432165145874,
+  2.959991455078125]
+l: [0.9924668073654175, 23.410907745361328, 2.9889400005340576]
+Ld: [6.030472755432129, 5.970523357391357, 3.387101411819458, 4.509357929229736, 5.956805229187012, 5.960440635681152]
 a:
 - [1.0, 2.0]
 - [25.0, 10.0]
@@ -9,9 +9,9 @@ a:
 - [400.0, 40.0]
 - [1.0, 2.0]
 - [25.0, 10.0]
-eps: 0.21203075349330902
+eps: 0.212030827999115
 provenance:
-  date: '2026-12-14T04:24:50+00:00'
+  date: '2026-12-16T15:08:41+00:00'
   version: 0.1.0
   scenario: [scenario1]
   spec: /work/main/tuning/default_uncertainty.yaml
@@ -26,6 +26,7 @@ provenance:
   lr: 0.05
   optimizer: adam
   clip: 1.0
+  regrow: 1.0
   objective: mean+cvar
   alpha: 0.25
   w_u: 0.0
@@ -38,10 +39,11 @@ provenance:
   chatter_margin: 0.0
   w_chatter: 10.0
   max_saturation: 0.02
+  saturation_margin: 0.0
   w_saturation: 10.0
   tune_filters: false
+  law: tanh
   mode: reverse
-  disc_trained: tanh
   validate: 512
   gate_scenario: []
   train_flights: [1073741824, 1073741832]
@@ -49,7 +51,7 @@ provenance:
   steps: 20
   best_step: 19
   loss_start: 1.3011692762374878
-  loss_best: 0.26730501651763916
+  loss_best: 0.2673056125640869
   uncertainty:
     scenario1: {m: 'uniform:10%', I: 'uniform:10%', Cd: 'uniform:20%', lam: 'uniform:0.5,0.8', t_fail: 'uniform:10,20.5',
       W6: 'uniform:10,30'}
@@ -68,9 +70,10 @@ provenance:
     chatter_margin: 0.0
     w_chatter: 10.0
     max_saturation: 0.02
+    saturation_margin: 0.0
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 205.1
+  wall_s: 174.2
   validation:
     scenario1:
       sat:
@@ -88,12 +91,22 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 4.048832886610398, p50: 3.9378295186907053, p95: 6.272381916642188, p99: 8.23714654892683}
-          tilt_deg: {p95: 10.357378435134887, max: 16.747554779052734}
-          chatter: [0.0975312196824234, 0.1534392390094581, 0.010713211178881465]
+          rms_late_mm: {mean: 4.048837975233255, p50: 3.9378299843519926, p95: 6.272388552315532, p99: 8.237147787585855}
+          tilt_deg: {p95: 10.35737109184265, max: 16.747554779052734}
+          chatter: [0.09753129344608169, 0.15343922988540726, 0.010713209704590554]
           sat_frac: {mean: 0.024868177702956018, max: 0.5273890495300293}
-          margin_min: [0.6472322940826416, 3.1610069274902344, 1.1539585590362549]
+          margin_min: [0.6472318172454834, 3.161039352416992, 1.1539568901062012]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.06446881592273712, 0.13630452752113342, 0.0101107656955719]
+            sat_frac: 0.024914253503084183
+            max_tilt_deg: 16.643457412719727
+          tuned:
+            chatter: [0.0975312888622284, 0.1534392237663269, 0.01071320939809084]
+            sat_frac: 0.024868177250027657
+            max_tilt_deg: 16.747554779052734
       tanh:
         paper:
           flights: 512
@@ -109,15 +122,26 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 4.066170284204418, p50: 3.945128060877323, p95: 6.310071912594139, p99: 8.28077606856823}
-          tilt_deg: {p95: 10.35557460784912, max: 16.745594024658203}
-          chatter: [0.09377702021447476, 0.1528589008594281, 0.010797229268973751]
+          rms_late_mm: {mean: 4.066173651153804, p50: 3.9451264310628176, p95: 6.310070422478019, p99: 8.280754406005144}
+          tilt_deg: {p95: 10.355573272705078, max: 16.745594024658203}
+          chatter: [0.09377707631938392, 0.15285887168283807, 0.010797225525493559]
           sat_frac: {mean: 0.024879891810996924, max: 0.5249900221824646}
-          margin_min: [0.6450977325439453, 3.2897777557373047, 1.1700536012649536]
+          margin_min: [0.6450972557067871, 3.2898082733154297, 1.1700516939163208]
           bounds_hold: 1.0
+        paired:
+          flights: 512
+          paper:
+            chatter: [0.06432604044675827, 0.1409846544265747, 0.010251577943563461]
+            sat_frac: 0.02486349269747734
+            max_tilt_deg: 16.642892837524414
+          tuned:
+            chatter: [0.09377707540988922, 0.1528588831424713, 0.010797225870192051]
+            sat_frac: 0.02487989142537117
+            max_tilt_deg: 16.745594024658203
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario1: tilt': {passed: true, detail: 'max 16.75 deg, limit 25'}
+    'scenario1: tilt': {passed: true, detail: 'max 16.75 deg, limit 25 (the larger of 25 and the paper''s
+        16.64)'}
     'scenario1: chattering': {passed: true, detail: 'U2..U4 1.51x, 1.13x, 1.06x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
   gate_passed: true
