@@ -1,7 +1,7 @@
 """Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
-        [--no-checkpoint] [--per-step 16 64 256 1024] [--out results/benchmarks/gradients.txt]
+        [--no-checkpoint] [--per-block 16 64 256 1024] [--out results/benchmarks/gradients.txt]
 
 The loss is the mean over seeds of one flight's mean squared position error (x, y, z against the
 set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
@@ -14,10 +14,11 @@ the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.ch
 reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
 or saves at each size. Memory is XLA's analysis of the compiled program (arguments + outputs +
 temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
-`--per-step B …` times one RK4 step of scenario 1's closed loop alone, vmapped over B flights
-(a scan of 300 steps, on one device): the forward step against `jax.vjp` of it (primal, linearise,
-transpose), with its stages stored (`rk4(remat=False)`) and recomputed (`remat=True`). Where that
-ratio falls as B grows, the reverse pass is paying per kernel launched, not per flop.
+`--per-block B …` times one logged block of scenario 1's closed loop (10 RK4 steps as a scan,
+vmapped over B flights, 30 blocks, one device): the forward block against `jax.vjp` of it (primal,
+linearise, transpose: what the reverse pass runs per block), with each stage's intermediates stored
+(`rk4(remat=False)`) and recomputed (`remat=True`). Where that ratio falls as B grows, the reverse
+pass pays per kernel launched, not per flop.
 """
 
 from __future__ import annotations
@@ -88,9 +89,10 @@ def best_time(exe, *args, repeat: int) -> float:
     return best
 
 
-def step_costs(batch: int, steps: int, repeat: int) -> tuple[float, float, float]:
-    """Seconds per RK4 step over `batch` flights: forward, vjp with stored stages, vjp with
-    recomputed stages (best of `repeat` scans of `steps` steps)."""
+def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, float]:
+    """Seconds per logged block (`log_every` RK4 steps as a scan, as in `fold`) over `batch`
+    flights: forward, vjp with each stage's intermediates stored, vjp with them recomputed
+    (`rk4(remat=True)`); best of `repeat` scans of `blocks` blocks."""
     from dobjax import scenarios, sim
 
     cfg, params, gains = scenarios.scenario1(horizon=1.0, disc="tanh")
@@ -99,29 +101,32 @@ def step_costs(batch: int, steps: int, repeat: int) -> tuple[float, float, float
                       sim.initial_state(cfg, params, gains, params))
     noise = jnp.zeros(3)
 
-    def flown(g, s, remat=False):
+    def block(g, s, remat=False):
         def one(x):
             def field(t, y):
                 return sim.vector_field(t, y, noise, 0.0, cfg, params, g, params)
-            return sim.rk4(field, 0.0, x, cfg.dt, has_aux=True, remat=remat)[0]
+
+            def step(y, _):
+                return sim.rk4(field, 0.0, y, cfg.dt, has_aux=True, remat=remat)[0], None
+            return jax.lax.scan(step, x, None, length=cfg.log_every)[0]
         return jax.vmap(one)(s)
 
     def forward(g, s):
-        return jax.lax.scan(lambda c, _: (flown(g, c), None), s, None, length=steps)[0]
+        return jax.lax.scan(lambda c, _: (block(g, c), None), s, None, length=blocks)[0]
 
     def reverse(g, s, remat):
         def body(carry, _):
             x, acc = carry
-            out, pull = jax.vjp(lambda g_, x_: flown(g_, x_, remat), g, x)
-            dg, dx = pull(out)  # the step's own output as cotangent: any full one will do
+            out, pull = jax.vjp(lambda g_, x_: block(g_, x_, remat), g, x)
+            dg, dx = pull(out)  # the block's own output as cotangent: any full one will do
             return (jax.tree.map(lambda a: 1e-3 * a, dx), jax.tree.map(jnp.add, acc, dg)), None
-        return jax.lax.scan(body, (s, jax.tree.map(jnp.zeros_like, g)), None, length=steps)[0]
+        return jax.lax.scan(body, (s, jax.tree.map(jnp.zeros_like, g)), None, length=blocks)[0]
 
     times = []
     for fn in (forward, lambda g, s: reverse(g, s, False), lambda g, s: reverse(g, s, True)):
         exe = jax.jit(fn).lower(gains, s0).compile()
         jax.block_until_ready(exe(gains, s0))
-        times.append(best_time(exe, gains, s0, repeat=repeat) / steps)
+        times.append(best_time(exe, gains, s0, repeat=repeat) / blocks)
     return tuple(times)
 
 
@@ -152,21 +157,21 @@ def line(horizon, seeds, name, p: Program, run=None, fwd=None) -> str:
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", nargs="+", default=["10x64", "50x64"],
+    ap.add_argument("--sizes", nargs="*", default=["10x64", "50x64"],
                     help="horizon x seeds to time (default 10x64 50x64)")
     ap.add_argument("--memory", nargs="*", default=["50x256"],
                     help="horizon x seeds to compile for memory only (default 50x256)")
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
     ap.add_argument("--no-checkpoint", action="store_true",
                     help="also time value_and_grad without checkpointing")
-    ap.add_argument("--per-step", type=int, nargs="*", default=[], metavar="B",
-                    help="also time one RK4 step's forward and vjp at these batches")
+    ap.add_argument("--per-block", type=int, nargs="*", default=[], metavar="B",
+                    help="also time one logged block's forward and vjp at these batches")
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
     check_flags(args, positive=("repeat",))
-    if any(b <= 0 for b in args.per_step):
-        raise ValueError(f"--per-step batches must be positive, got {args.per_step}")
+    if any(b <= 0 for b in args.per_block):
+        raise ValueError(f"--per-block batches must be positive, got {args.per_block}")
     sizes, memory = parse_sizes("--sizes", args.sizes), parse_sizes("--memory", args.memory)
     cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
     jax.config.update("jax_compilation_cache_dir", cache.name)
@@ -201,11 +206,12 @@ def main(argv=None) -> None:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         say(line(horizon, seeds, "value_and_grad", build(jax.value_and_grad(loss), gains, keys))
             + "  (compiled, not run)")
-    if args.per_step:
-        say("one RK4 step, vmapped, 1 device: [us per step]; vjp = primal + linearise + transpose")
+    if args.per_block:
+        say("one logged block (10 RK4 steps), vmapped, 1 device [us]; vjp = primal + linearise "
+            "+ transpose, stages stored | recomputed")
         say(f"{'batch':>5} | {'forward':>8} {'vjp':>8} {'x fwd':>6} | {'vjp remat':>9} {'x fwd':>6}")
-    for batch in args.per_step:
-        fwd, stored, remat = step_costs(batch, steps=300, repeat=args.repeat)
+    for batch in args.per_block:
+        fwd, stored, remat = block_costs(batch, blocks=30, repeat=args.repeat)
         say(f"{batch:5d} | {fwd * 1e6:8.1f} {stored * 1e6:8.1f} {stored / fwd:6.2f} | "
             f"{remat * 1e6:9.1f} {remat / fwd:6.2f}")
     say(f"after: {load()}")
