@@ -188,7 +188,7 @@ def rk4(fun, t, s, dt, has_aux: bool = False, remat: bool = False):
     With `remat`, each stage is under `jax.checkpoint`: the reverse pass keeps a stage's inputs
     and recomputes `fun`'s intermediates where they are needed, instead of storing each of them
     per stage and step (on CPU every stored intermediate is a kernel of its own both ways; in
-    benchmarks/gradients.py this made value_and_grad 1.5× faster and its compile 1.4× faster).
+    benchmarks/gradients.py this made value_and_grad 1.4× faster and its XLA compile 1.6× faster).
     Call it inside a scan (as `fold` does): the checkpoint leaves CSE to the scan.
     """
     f = fun if has_aux else (lambda t_, x: (fun(t_, x), None))
