@@ -169,9 +169,7 @@ def main(argv=None) -> None:
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
-    check_flags(args, positive=("repeat",))
-    if any(b <= 0 for b in args.per_block):
-        raise ValueError(f"--per-block batches must be positive, got {args.per_block}")
+    check_flags(args, positive=("repeat", "per_block"))
     sizes, memory = parse_sizes("--sizes", args.sizes), parse_sizes("--memory", args.memory)
     cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
     jax.config.update("jax_compilation_cache_dir", cache.name)

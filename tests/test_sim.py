@@ -52,10 +52,10 @@ def test_rk4_is_exact_for_a_cubic_in_time():
     assert s1 == pytest.approx(antiderivative(t0 + h) - antiderivative(t0), rel=1e-14)
 
 
-
 def test_rk4_remat_gradient_is_the_analytic_derivative_of_the_taylor_step():
     """ṡ = −a s: one step is s0·p(x), p(x) = 1 + x + x²/2 + x³/6 + x⁴/24 with x = −a h, so
-    d s1 / d a = −h s0 p'(x), with the stages stored or recomputed (`remat`) alike."""
+    d s1 / d a = −h s0 p'(x), with the stages stored or recomputed (`remat`) alike; only the
+    remat program holds a checkpoint."""
     a, h, s0 = 1.7, 0.2, 0.9
 
     def step(a_, remat):
@@ -66,6 +66,9 @@ def test_rk4_remat_gradient_is_the_analytic_derivative_of_the_taylor_step():
     for remat in (False, True):
         grad = jax.grad(step)(a, remat)
         assert float(grad) == pytest.approx(exact, rel=1e-12), remat
+        prims = {e.primitive.name for e in jax.make_jaxpr(step, static_argnums=1)(a, remat).eqns}
+        assert ("remat2" in prims) == remat, prims
+
 
 SMOOTH = dict(wind=False, dryden=False, failure=False, disc="tanh", horizon=2.0)
 
