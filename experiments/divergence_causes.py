@@ -12,7 +12,9 @@ can hold its attitude and heading only if the authority
 
 whatever the gains (wind and drag only add to what is needed). A sweep's flights.csv holds the
 drawn m, λ and T_max of each flight; this bins its divergences by ρ for every gains set flown and,
-among the flights with room to spare (ρ ≥ `--room`), by the sensor-noise scale.
+among the flights with room to spare (ρ ≥ `--room`), by the sensor-noise scale, and then by the
+rotor-lag pole and the noise scale together: the rotor lag is unmodeled (the controller's model,
+eq 26, has none), and a slow one with noisy sensors is where flights with room to spare are lost.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from tuning.sweep_io import read_flights
 
 RHO_EDGES = (0.0, 1.0, 1.1, 1.2, 1.4, np.inf)
 NOISE_EDGES = (0.5, 1.0, 1.5, 2.0)
+LAG_EDGES = (0.0, 15.0, 20.0, 30.0, np.inf)  # rotor-lag pole [rad/s]; the default spec: 10–40
 
 
 def authority(draws: dict, g: float = Params().g) -> np.ndarray:
@@ -54,7 +57,7 @@ def _labels(edges) -> list[str]:
 
 def table(result, room: float) -> str:
     draws = result.draws
-    for need in ("m", "lam", "thrust_max", "noise_scale"):
+    for need in ("m", "lam", "thrust_max", "noise_scale", "lag_pole"):
         if need not in draws:
             raise ValueError(f"flights.csv has no {need!r} column: fly a scenario with motor "
                              "limits, sensor noise and the failure (scenario3)")
@@ -72,6 +75,24 @@ def table(result, room: float) -> str:
     return "\n".join([head, "|---" * (head.count("|") - 1) + "|", *rows])
 
 
+def lag_table(result, room: float) -> str:
+    """Flights with ρ ≥ room: diverged / flights (rate) by rotor-lag pole (rows) and noise scale."""
+    draws = result.draws
+    spare = authority(draws) >= room
+    lag, noise = draws["lag_pole"][spare], draws["noise_scale"][spare]
+    head = ("| gains | lag pole [rad/s] | "
+            + " | ".join(f"noise × {b}" for b in _labels(NOISE_EDGES)) + " |")
+    rows = []
+    for label, m in result.metrics.items():
+        d = np.asarray(m["diverged"], bool)[spare]
+        for lo, hi, b in zip(LAG_EDGES[:-1], LAG_EDGES[1:], _labels(LAG_EDGES)):
+            s = (lag >= lo) & (lag < hi)
+            cells = [f"{k} / {n} ({k / n:.0%})" if n else "–"
+                     for k, n in binned(d[s], noise[s], NOISE_EDGES)]
+            rows.append(f"| {label} | {b} | " + " | ".join(cells) + " |")
+    return "\n".join([head, "|---" * (head.count("|") - 1) + "|", *rows])
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m experiments.divergence_causes",
                                  description=__doc__.splitlines()[0],
@@ -86,7 +107,9 @@ def main(argv=None) -> int:
     text = (f"`python -m experiments.divergence_causes --flights {args.flights}`\n\n"
             f"Divergences (diverged / flights) by the failed rotor's authority "
             f"ρ = λ T_max / (m g / 4), and the divergence rate of the flights with ρ ≥ "
-            f"{args.room:g} by sensor-noise scale.\n\n" + table(result, args.room) + "\n")
+            f"{args.room:g} by sensor-noise scale.\n\n" + table(result, args.room) + "\n\n"
+            f"The flights with ρ ≥ {args.room:g} by rotor-lag pole and sensor-noise scale "
+            f"(diverged / flights):\n\n" + lag_table(result, args.room) + "\n")
     write_atomic(args.out, text)
     print(text)
     return 0

@@ -291,6 +291,28 @@ def test_divergence_causes_authority_is_the_failed_rotors_share_of_the_hover_thr
     assert dc.binned(d, x, (0.0, 1.0, np.inf)) == [(1, 2), (2, 3)]
 
 
+def test_divergence_causes_splits_the_flights_with_room_by_lag_pole_and_noise():
+    """Hand-counted: only flights with ρ ≥ room are counted, each in its (lag, noise) cell."""
+    import types
+
+    from dobjax.params import Params
+    from experiments import divergence_causes as dc
+
+    p = Params()
+    hover = p.m * p.g / 4
+    draws = {"m": np.full(5, p.m), "thrust_max": np.full(5, hover / 0.5),  # ρ = 2 λ
+             "lam": np.array([0.7, 0.7, 0.7, 0.7, 0.4]),  # the last: ρ = 0.8, left out
+             "lag_pole": np.array([12.0, 12.0, 25.0, 35.0, 12.0]),
+             "noise_scale": np.array([1.7, 0.6, 1.7, 1.0, 1.7])}
+    result = types.SimpleNamespace(draws=draws, metrics={
+        "g": {"diverged": np.array([True, False, True, False, True])}})
+    rows = dc.lag_table(result, 1.2).splitlines()[2:]
+    assert rows == ["| g | [0, 15) | 0 / 1 (0%) | – | 1 / 1 (100%) |",
+                    "| g | [15, 20) | – | – | – |",
+                    "| g | [20, 30) | – | – | 1 / 1 (100%) |",
+                    "| g | ≥ 30 | – | 0 / 1 (0%) | – |"]
+
+
 def test_divergence_causes_refuses_a_sweep_without_motor_limits(tmp_path):
     """A scenario-1 flights.csv has no thrust_max or noise column: one clear error, exit 2."""
     from tuning.flight_metrics import METRICS
