@@ -3,12 +3,15 @@
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
         [--no-checkpoint] [--per-block 16 64 256 1024] [--out results/benchmarks/gradients.txt]
 
-The loss is the mean over seeds of one flight's mean squared position error (x, y, z against the
+The loss (`loss`) is the mean over seeds of one flight's mean squared position error (x, y, z against the
 set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
 respect to every gain (k, l, L_d, a, ε). For each size (horizon [s] x seeds) both programs are
 lowered (`jax.jit(f).lower`, tracing and autodiff) and compiled (`.compile()`, XLA) ahead of time:
 cold into an empty persistent compilation cache, then warm (`jax.clear_caches()`, lowered and
-compiled again, so XLA's part is read from that cache). Run time is the best of `--repeat` calls of
+compiled again, so XLA's part is read from that cache), then "kept": through
+`tuning.programs.cached_jit`, as the tuner's value_and_grad is, which also keeps the traced
+program on disk; after one export the time is that of a second run of the same command (load the
+program, lower the call to it, XLA from the cache). Run time is the best of `--repeat` calls of
 the compiled program; the value_and_grad figures are also given as a ratio to the forward pass of
 the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.checkpoint` off (the
 reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
@@ -40,44 +43,64 @@ class Program:
     lower_s: float  # tracing, autodiff, lowering to StableHLO [s]
     compile_s: float  # XLA compile, empty persistent cache [s]
     warm_s: float  # lower + compile again with the persistent cache filled [s]
+    kept_s: float  # the traced program kept too (tuning.programs): load + compile [s]
     peak_mb: float  # arguments + outputs + temporaries [MiB]
     exe: object
 
 
-def tracking_loss(horizon: float, checkpoint: bool = True):
-    """(loss(gains, keys), gains): scenario 1 with tanh, the mean squared position error."""
+def loss(g, keys, horizon: float, checkpoint: bool = True):
+    """Scenario 1 with tanh: the mean over seeds of one flight's mean squared position error."""
     from dobjax import fold, scenarios
 
-    cfg, params, gains = scenarios.scenario1(horizon=horizon, disc="tanh", checkpoint=checkpoint)
+    cfg, params, _ = scenarios.scenario1(horizon=horizon, disc="tanh", checkpoint=checkpoint)
     target = jnp.concatenate([jnp.asarray(params.x1d), jnp.asarray(params.x5d)[:1]])
 
     def update(acc, smp):
         e = smp["X"][jnp.array([0, 1, 8])] - target
         return acc + e @ e, None
 
-    def loss(g, keys):
-        def one(key):
-            return fold(cfg, params, g, key, update, jnp.zeros(()))[0] / cfg.n_log
+    def one(key):
+        return fold(cfg, params, g, key, update, jnp.zeros(()))[0] / cfg.n_log
 
-        return jnp.mean(jax.vmap(one)(keys))
+    return jnp.mean(jax.vmap(one)(keys))
 
-    return loss, jax.tree.map(jnp.asarray, gains)
+
+def loss_and_grad(g, keys, horizon: float, checkpoint: bool = True):
+    return jax.value_and_grad(loss)(g, keys, horizon, checkpoint)
+
+
+STATIC = (2, 3)  # horizon, checkpoint
+
+
+def paper_gains():
+    from dobjax import scenarios
+
+    return jax.tree.map(jnp.asarray, scenarios.scenario1()[2])
 
 
 def build(fn, *args) -> Program:
-    """Lower and compile `fn` cold, then again warm from the persistent cache."""
+    """Lower and compile `fn` cold, again warm from the persistent cache, then with its traced
+    program kept as well (exported and stored first, then loaded by a fresh `cached_jit`)."""
+    from tuning import programs
+
+    jitted = jax.jit(fn, static_argnums=STATIC)
     t0 = time.perf_counter()
-    lowered = jax.jit(fn).lower(*args)
+    lowered = jitted.lower(*args)
     t1 = time.perf_counter()
     exe = lowered.compile()
     t2 = time.perf_counter()
     jax.clear_caches()
-    jax.jit(fn).lower(*args).compile()
+    jitted.lower(*args).compile()
     t3 = time.perf_counter()
+    programs.cached_jit(fn, STATIC).compile(*args)  # export, store, compile: a first run
+    jax.clear_caches()
+    t4 = time.perf_counter()
+    programs.cached_jit(fn, STATIC).compile(*args)  # a second run of the same command
+    t5 = time.perf_counter()
     mem = exe.memory_analysis()
     peak = (mem.argument_size_in_bytes + mem.output_size_in_bytes
             + mem.temp_size_in_bytes) / 2**20
-    return Program(t1 - t0, t2 - t1, t3 - t2, peak, exe)
+    return Program(t1 - t0, t2 - t1, t3 - t2, t5 - t4, peak, exe)
 
 
 def best_time(exe, *args, repeat: int) -> float:
@@ -145,14 +168,14 @@ def parse_sizes(flag: str, texts) -> list[tuple[float, int]]:
     return sizes
 
 
-HEADER = (f"{'T [s]':>5} {'seeds':>5} {'program':<14} | {'lower':>6} {'compile':>7} {'warm':>6} | "
-          f"{'run [s]':>8} {'x fwd':>6} | {'peak MiB':>8}")
+HEADER = (f"{'T [s]':>5} {'seeds':>5} {'program':<14} | {'lower':>6} {'compile':>7} {'warm':>6} "
+          f"{'kept':>5} | {'run [s]':>8} {'x fwd':>6} | {'peak MiB':>8}")
 
 
 def line(horizon, seeds, name, p: Program, run=None, fwd=None) -> str:
     timing = f"{run:8.3f} {run / fwd:6.2f}" if run is not None else f"{'':8} {'':6}"
     return (f"{horizon:5g} {seeds:5d} {name:<14} | {p.lower_s:6.2f} {p.compile_s:7.2f} "
-            f"{p.warm_s:6.2f} | {timing} | {p.peak_mb:8.1f}")
+            f"{p.warm_s:6.2f} {p.kept_s:5.2f} | {timing} | {p.peak_mb:8.1f}")
 
 
 def main(argv=None) -> None:
@@ -182,28 +205,27 @@ def main(argv=None) -> None:
     say(machine())
     say(f"before: {load()}")
     say("scenario 1, tanh, float32; times in seconds: lower = trace + autodiff, compile = XLA "
-        "(cold cache), warm = both again from the persistent cache; run = best of "
+        "(cold cache), warm = both again from the persistent cache, kept = the traced program "
+        "kept too (tuning.programs: load + compile); run = best of "
         f"{args.repeat}; x fwd = run / forward run of the same size")
     say(HEADER)
+    gains = paper_gains()
     for horizon, seeds in sizes:
-        loss, gains = tracking_loss(horizon)
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
-        fwd = build(loss, gains, keys)
+        fwd = build(loss, gains, keys, horizon, True)
         t_fwd = best_time(fwd.exe, gains, keys, repeat=args.repeat)
         say(line(horizon, seeds, "forward", fwd, t_fwd, t_fwd))
-        vg = build(jax.value_and_grad(loss), gains, keys)
+        vg = build(loss_and_grad, gains, keys, horizon, True)
         t_vg = best_time(vg.exe, gains, keys, repeat=args.repeat)
         say(line(horizon, seeds, "value_and_grad", vg, t_vg, t_fwd))
         if args.no_checkpoint:
-            loss_nc, _ = tracking_loss(horizon, checkpoint=False)
-            nc = build(jax.value_and_grad(loss_nc), gains, keys)
+            nc = build(loss_and_grad, gains, keys, horizon, False)
             t_nc = best_time(nc.exe, gains, keys, repeat=args.repeat)
             say(line(horizon, seeds, "v&g no ckpt", nc, t_nc, t_fwd))
     for horizon, seeds in memory:
-        loss, gains = tracking_loss(horizon)
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
-        say(line(horizon, seeds, "value_and_grad", build(jax.value_and_grad(loss), gains, keys))
-            + "  (compiled, not run)")
+        say(line(horizon, seeds, "value_and_grad", build(loss_and_grad, gains, keys, horizon,
+                                                         True)) + "  (compiled, not run)")
     if args.per_block:
         say("one logged block (10 RK4 steps), vmapped, 1 device [us]; vjp = primal + linearise "
             "+ transpose, stages stored | recomputed")

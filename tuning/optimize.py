@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import io
 import json
 import math
@@ -27,7 +28,7 @@ import numpy as np
 import optax
 
 from dobjax.params import Gains, paper_gains, validate
-from tuning import airframe, cost, curvature, gate, training, uncertainty
+from tuning import airframe, cost, curvature, gate, programs, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
 
@@ -52,12 +53,12 @@ def _loss(theta, problems, cfgs, cc, base):
     return cost.loss(cfgs, cc, problems, to_gains(theta, base))
 
 
-@jax.jit(static_argnums=(2, 3))
+@functools.partial(programs.cached_jit, static_argnums=(2, 3))
 def _reverse(theta, problems, cfgs, cc, base):
     return jax.value_and_grad(_loss, has_aux=True)(theta, problems, cfgs, cc, base)
 
 
-@jax.jit(static_argnums=(2, 3))
+@functools.partial(programs.cached_jit, static_argnums=(2, 3))
 def _forward(theta, problems, cfgs, cc, base):
     def with_value(th):
         val, aux = _loss(th, problems, cfgs, cc, base)
