@@ -22,7 +22,7 @@ import jax.numpy as jnp
 
 from dobjax import scenarios
 from dobjax.params import Config, Gains, Params
-from tuning import cost, uncertainty
+from tuning import cost, programs, uncertainty
 from tuning.montecarlo import flight_inputs
 
 TRAIN_OFFSET = 1 << 30  # training flights are sweep flights TRAIN_OFFSET + i: disjoint from 0…N−1
@@ -71,11 +71,13 @@ def draw_flights(spec, seed: int, start: int, count: int, nominal: Params):
     return plants, keys
 
 
+_reference = programs.cached_jit(cost.reference, static_argnums=(0, 1))
+
+
 def problem(cfg: Config, cc: cost.CostConfig, nominal: Params, spec, settle: float, seed: int,
             count: int, paper: Gains) -> cost.Problem:
     """The training flights of one scenario, with the paper gains' reference figures on them."""
     plants, keys = draw_flights(spec, seed, TRAIN_OFFSET, count, nominal)
     settle = jnp.asarray(settle, dtype=jnp.zeros(()).dtype)
-    ref = jax.jit(cost.reference, static_argnums=(0, 1))(cfg, cc, nominal, plants, paper, keys,
-                                                         settle)
+    ref = _reference(cfg, cc, nominal, plants, paper, keys, settle)
     return cost.Problem(nominal, plants, keys, settle, ref)
