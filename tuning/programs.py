@@ -1,8 +1,8 @@
 """Traced programs kept on disk: a second run of the same command skips tracing, not only XLA.
 
 JAX's persistent compilation cache (`tuning.io.configure_jax`) is keyed by the lowered program,
-so a warm run still traces, differentiates and lowers the Python (about 4 s of the 5 s a warm
-value_and_grad of the tuner took on the 2-core Xeon). `cached_jit(fun, static_argnums)` is
+so a warm run still traces, differentiates and lowers the Python (5–7 s for the value_and_grad
+of benchmarks/gradients.py on the 2-core Xeon). `cached_jit(fun, static_argnums)` is
 `jax.jit` that also stores the lowered program (`jax.export`, serialized) in the `programs`
 folder of the compilation cache, under a key of everything that determines it:
 - the source of the `dobjax` and `tuning` packages (any edit makes a new key),
@@ -10,15 +10,17 @@ folder of the compilation cache, under a key of everything that determines it:
 - the function's name, the repr of its static arguments,
 - the tree structure, shapes and dtypes of its array arguments.
 A hit deserializes the program (milliseconds) and XLA's part comes from the compilation cache.
-A program depends on anything else only through its arguments (module-level functions of
-static configs and arrays, as the tuner's are). With the compilation cache off (as in the
-tests) it is `jax.jit` itself; a file that cannot be read is traced again and rewritten.
+A program must depend on nothing but its arguments (module-level functions of static configs
+and arrays, as the tuner's are). With the compilation cache off (as in the
+tests) it is `jax.jit` itself; a file that cannot be read is traced again and rewritten, and
+a folder that cannot be written to only stops the keeping.
 The stored program is the one traced: results equal `jax.jit`'s bit for bit
 (tests/test_programs.py).
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import pickle
@@ -157,5 +159,7 @@ def _load(path: Path) -> _Program | None:
 
 
 def _store(path: Path, exported, out_tree, impls) -> _Program:
-    write_atomic(path, pickle.dumps((bytes(exported.serialize()), out_tree, impls)))
+    """Keep the program if the folder takes it (a full or read-only disk costs only the keeping)."""
+    with contextlib.suppress(OSError):
+        write_atomic(path, pickle.dumps((bytes(exported.serialize()), out_tree, impls)))
     return _Program(exported, out_tree, impls)
