@@ -72,12 +72,6 @@ def loss_and_grad(g, keys, horizon: float, checkpoint: bool = True):
 STATIC = (2, 3)  # horizon, checkpoint
 
 
-def paper_gains():
-    from dobjax import scenarios
-
-    return jax.tree.map(jnp.asarray, scenarios.scenario1()[2])
-
-
 def build(fn, *args) -> Program:
     """Lower and compile `fn` cold, again warm from the persistent cache, then with its traced
     program kept as well (exported and stored first, then loaded by a fresh `cached_jit`)."""
@@ -209,7 +203,9 @@ def main(argv=None) -> None:
         "kept too (tuning.programs: load + compile); run = best of "
         f"{args.repeat}; x fwd = run / forward run of the same size")
     say(HEADER)
-    gains = paper_gains()
+    from dobjax import paper_gains
+
+    gains = jax.tree.map(jnp.asarray, paper_gains())
     for horizon, seeds in sizes:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         fwd = build(loss, gains, keys, horizon, True)

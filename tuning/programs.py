@@ -58,15 +58,22 @@ def folder() -> Path | None:
     return Path(cache) / FOLDER if cache else None
 
 
-def _is_key(x) -> bool:
-    return jnp.issubdtype(jnp.result_type(x), jax.dtypes.prng_key)
+def _impls(leaves) -> list:
+    """Each leaf's PRNG implementation name if it is a typed key, else None."""
+    return [str(jax.random.key_impl(x))
+            if jnp.issubdtype(jnp.result_type(x), jax.dtypes.prng_key) else None for x in leaves]
+
+
+def _key_data(leaves, impls) -> list:
+    """The leaves with each typed key replaced by its raw data (what `jax.export` takes)."""
+    return [jax.random.key_data(x) if impl else x for x, impl in zip(leaves, impls)]
 
 
 def program_key(name: str, static: tuple, treedef, leaves) -> str:
     """The hex key of one program (see the module docstring for what it covers)."""
     dev = jax.devices()[0]
-    avals = [(str(jax.random.key_impl(x)) if _is_key(x) else "", jnp.shape(x),
-              str(jnp.result_type(x))) for x in leaves]
+    avals = [(impl, jnp.shape(x), str(jnp.result_type(x)))
+             for x, impl in zip(leaves, _impls(leaves))]
     parts = (source_hash(), jax.__version__, jaxlib.__version__, optax.__version__, dev.platform,
              dev.device_kind, jax.device_count(), jax.config.jax_enable_x64, name,
              repr(static), str(treedef), repr(avals))
@@ -84,8 +91,8 @@ class _Program:
         """The exported program's arguments: key data for keys, strongly typed, on one device, so
         that neither a weakly typed argument (a Python float) nor one not yet placed on a device
         compiles a second program."""
-        flat = [jax.lax.convert_element_type(jax.random.key_data(x) if impl else x, dtype)
-                for x, impl, dtype in zip(leaves, self.key_impls, self.dtypes)]
+        flat = [jax.lax.convert_element_type(x, dtype)
+                for x, dtype in zip(_key_data(leaves, self.key_impls), self.dtypes)]
         return jax.device_put(flat, jax.devices()[0])
 
     def __call__(self, leaves):
@@ -94,7 +101,7 @@ class _Program:
 
 def _export(fun, static_argnums, args, static, treedef, leaves) -> tuple:
     """(exported program, output tree, key impls) of fun at these arguments."""
-    impls = [str(jax.random.key_impl(x)) if _is_key(x) else None for x in leaves]
+    impls = _impls(leaves)
     out_tree = []
 
     def flat_fun(*flat):
@@ -106,8 +113,7 @@ def _export(fun, static_argnums, args, static, treedef, leaves) -> tuple:
         out_tree.append(tree)
         return out
 
-    flat = [jax.random.key_data(x) if impl else x for x, impl in zip(leaves, impls)]
-    exported = export.export(jax.jit(flat_fun))(*flat)
+    exported = export.export(jax.jit(flat_fun))(*_key_data(leaves, impls))
     return exported, out_tree[0], impls
 
 
