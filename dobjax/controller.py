@@ -87,18 +87,18 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     dw11 = -k1 * w11 + v1 - y[1]
     z31 = y[2] - t["w"]  # (51)
     z22 = z21 - w21
-    A = t["dw"] @ t["g3"]  # ∂w/∂x3 · g3
-    v3 = solve2(A, dy[2] + g2.T @ z22 - t["dw"] @ t["f3"] + k3 * z31)  # (56)
+    A = model.mm(t["dw"], t["g3"])  # ∂w/∂x3 · g3
+    v3 = solve2(A, dy[2] + model.mv(g2.T, z22) - model.mv(t["dw"], t["f3"]) + k3 * z31)  # (56)
     dw12 = -k1 * w12 + w21
-    dw21 = -k2 * w21 - w12 + g2 @ (v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
+    dw21 = -k2 * w21 - w12 + model.mv(g2, v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
     z41 = y[3] - x4  # (58)
     z32 = z31 - w31
     z23 = z22 - w22
-    u1 = (dy[3] + A.T @ z32 - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
+    u1 = (dy[3] + model.mv(A.T, z32) - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
           + l4 * sgn(z41)) / t["g4"]  # (63)
     dw13 = -k1 * w13 + w22
-    dw22 = -k2 * w22 + g2 @ w31 - w13 - l2 * sgn(z22) + l2 * sgn(z23)
-    dw31 = -k3 * w31 + A @ (v3 - y[3]) - g2.T @ w22
+    dw22 = -k2 * w22 + model.mv(g2, w31) - w13 - l2 * sgn(z22) + l2 * sgn(z23)
+    dw31 = -k3 * w31 + model.mv(A, v3 - y[3]) - model.mv(g2.T, w22)
 
     U = jnp.stack([u2[0], u1[0], u1[1], u2[1]])
     filter_in = jnp.stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)

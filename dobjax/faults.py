@@ -12,6 +12,7 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
+from dobjax.model import mv
 from dobjax.params import Params
 
 
@@ -55,7 +56,7 @@ def limit_thrust(T, params: Params, smooth: bool):
 
 def saturate(U, params: Params, smooth: bool):
     """The wrench of the limited rotor thrusts: Mix · limit(Mix⁻¹ U). (4,)"""
-    return mixer(params) @ limit_thrust(unmix(U, params), params, smooth)
+    return mv(mixer(params), limit_thrust(unmix(U, params), params, smooth))
 
 
 def failure_matrix(lam, params: Params):

@@ -20,6 +20,21 @@ RATE = np.array([6, 7, 11])  # p, q, r
 DOB_ROWS = np.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
 
 
+def mv(A, x):
+    """A x for a small matrix A (n, m) and x (m,), written as the sum of x's scaled columns.
+
+    Elementwise on purpose: XLA fuses it with its neighbours, where `A @ x` on a batch of tiny
+    matrices is a library call of its own at every evaluation (on CPU, 11 of them per vector
+    field made up a large share of a step's time; benchmarks/throughput.py).
+    """
+    return sum(A[:, j] * x[j] for j in range(A.shape[1]))
+
+
+def mm(A, B):
+    """A B for small matrices A (n, m), B (m, p), column by column with `mv`."""
+    return jnp.stack([mv(A, B[:, j]) for j in range(B.shape[1])], axis=1)
+
+
 def rotation(phi, theta, psi):
     """Body-to-inertial rotation, eq (1) with R(3,1) = −sθ (ZYX; docs/corrections.md §4)."""
     cf, sf, ct, st, cp, sp = (jnp.cos(phi), jnp.sin(phi), jnp.cos(theta), jnp.sin(theta),
@@ -93,8 +108,8 @@ def f(X, U, params: Params):
     x2, x4, x6 = X[2:4], X[6:8], X[10:12]
     return jnp.concatenate([
         x2,
-        U[0] * (t["g2u"] @ t["w"]),
-        t["f3"] + t["g3"] @ x4,
+        U[0] * mv(t["g2u"], t["w"]),
+        t["f3"] + mv(t["g3"], x4),
         t["f4"] + t["g4"] * U[1:3],
         t["f5"] + t["g5"] * x6,
         t["f6"] + t["g6"] * jnp.stack([U[0], U[3]]),

@@ -10,7 +10,7 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
-from dobjax.model import rotation
+from dobjax.model import mv, rotation
 from dobjax.params import Params
 
 N_DRYDEN = 5  # filter states: x first order (1), y and z second order (2 + 2)
@@ -44,7 +44,7 @@ def intensities(z, params: Params):
 
 def smooth_speed(v, v_min):
     """V = √(‖v‖² + V_min²): a smooth max(‖v‖, V_min), finite gradient at v = 0 (§3.9)."""
-    return jnp.sqrt(v @ v + v_min**2)
+    return jnp.sqrt(jnp.sum(v * v) + v_min**2)
 
 
 def noise(key, k, noise_every: int):
@@ -81,6 +81,6 @@ def dryden_rates(xi, n, z, V, dt_noise, params: Params):
 
 def drag(v, v_wind, angles, params: Params):
     """Drag force (3,) [N], inertial, eqs (15–16): −½ ρ C_d (|R| A_b) (v − v_w)|v − v_w|."""
-    area = jnp.abs(rotation(*angles)) @ params.Ab
+    area = mv(jnp.abs(rotation(*angles)), params.Ab)
     rel = v - v_wind
     return -0.5 * params.rho * params.Cd * area * rel * jnp.abs(rel)

@@ -5,6 +5,8 @@ import os
 import jax
 import pytest
 
+from tuning.io import xla_flags
+
 # No persistent compilation cache in tests: command lines run in-process here and their
 # `tuning.io.configure_jax` would switch it on for the rest of the session (subprocesses inherit
 # this too). A test run then depends on nothing left by an earlier one; and a cache write
@@ -16,6 +18,8 @@ jax.config.update("jax_numpy_rank_promotion", "raise")
 # One CPU device, as JAX starts by default: command lines run in-process here, and their
 # `tuning.io.configure_jax` would otherwise start one per core for the whole session.
 jax.config.update("jax_num_cpu_devices", 1)
+# The XLA:CPU flags of the command lines, for the whole session (JAX has not started yet).
+xla_flags()
 
 
 @pytest.fixture(autouse=True, scope="module")

@@ -7,10 +7,11 @@ import sys
 from pathlib import Path
 
 PROBE = r"""
-import json, jax
+import json, os, jax
 from tuning.io import cli_errors
 cli_errors(lambda: print(json.dumps(dict(cache=jax.config.jax_compilation_cache_dir,
-                                         devices=jax.local_device_count()))))
+                                         devices=jax.local_device_count(),
+                                         flags=os.environ.get("XLA_FLAGS")))))
 """
 
 
@@ -36,3 +37,9 @@ def test_one_cpu_device_per_core_unless_the_user_chose():
     assert _probe()["devices"] == len(os.sched_getaffinity(0))
     assert _probe(JAX_NUM_CPU_DEVICES="3")["devices"] == 3
     assert _probe(XLA_FLAGS="--xla_force_host_platform_device_count=1")["devices"] == 1
+
+
+def test_cpu_flags_are_added_unless_the_user_set_them():
+    assert _probe()["flags"] == "--xla_cpu_use_fusion_emitters=false"
+    mine = "--xla_force_host_platform_device_count=1 --xla_cpu_use_fusion_emitters=true"
+    assert _probe(XLA_FLAGS=mine)["flags"] == mine

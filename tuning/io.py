@@ -118,8 +118,24 @@ CACHE_ENV = "DOBJAX_CACHE_DIR"  # persistent compilation cache folder; empty: no
 DEFAULT_CACHE = "~/.cache/dobjax/jax"
 
 
+# XLA:CPU flags the command lines start JAX with. The newer fusion emitters compile this simulator
+# (hundreds of small fusions per RK4 step) more slowly and run it more slowly than the classic
+# ones: on the 2-core machine, a 2 s flight × 512 seeds ran 1.2× faster with them off, and a 10 s
+# × 64 value_and_grad compiled in 9.8 s instead of 13.8 s (benchmarks/, README "Speed").
+XLA_CPU_FLAGS = ("--xla_cpu_use_fusion_emitters=false",)
+
+
+def xla_flags() -> None:
+    """Add each of `XLA_CPU_FLAGS` to $XLA_FLAGS unless the user set that flag there. XLA reads
+    the variable when JAX starts its first backend, so this acts only before then."""
+    flags = os.environ.get("XLA_FLAGS", "")
+    extra = [f for f in XLA_CPU_FLAGS if f.split("=")[0] not in flags]
+    if extra:
+        os.environ["XLA_FLAGS"] = " ".join([flags, *extra]).strip()
+
+
 def configure_jax() -> None:
-    """JAX's persistent compilation cache, and one CPU device per core.
+    """JAX's persistent compilation cache, one CPU device per core, and `XLA_CPU_FLAGS`.
 
     The cache lives in $DOBJAX_CACHE_DIR (default ~/.cache/dobjax/jax; set it empty to turn it
     off): a second run of the same command loads its programs instead of compiling them.
@@ -129,6 +145,7 @@ def configure_jax() -> None:
     """
     import jax
 
+    xla_flags()
     folder = os.environ.get(CACHE_ENV, DEFAULT_CACHE)
     if folder:
         jax.config.update("jax_compilation_cache_dir", str(Path(folder).expanduser()))

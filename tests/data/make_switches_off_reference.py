@@ -2,8 +2,9 @@
 
     python tests/data/make_switches_off_reference.py
 
-Made with the code from before issue 8 (motor saturation, sensor noise, discrete-time control), so a
-test can check that with every new switch off scenarios 1 and 2 fly bit for bit as they did.
+First made with the code from before issue 8 (motor saturation, sensor noise, discrete-time
+control), so a test can check that with every new switch off scenarios 1 and 2 fly bit for bit as
+they did; re-recorded (git log) only where a change of arithmetic moved float64's last bits.
 """
 
 import io
@@ -12,10 +13,12 @@ from pathlib import Path
 import jax
 import numpy as np
 
+from tuning.io import write_atomic, xla_flags  # noqa: E402
+
 jax.config.update("jax_enable_x64", True)
+xla_flags()  # the XLA:CPU flags the tests run with (tests/conftest.py): they move the last bits
 
 from dobjax import scenarios, simulate  # noqa: E402
-from tuning.io import write_atomic  # noqa: E402
 
 FLIGHTS = {  # name: (scenario, overrides, seed)
     "scenario1": ("scenario1", {"horizon": 2.0, "log_every": 1}, 0),
