@@ -20,6 +20,19 @@ RATE = np.array([6, 7, 11])  # p, q, r
 DOB_ROWS = np.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
 
 
+def pick(v, rows):
+    """v[rows] (len(rows),) for fixed rows, as slices: XLA fuses those with their neighbours and
+    merges equal ones, where an index array is a gather of its own."""
+    return jnp.stack([v[i] for i in rows])
+
+
+def place(values, rows, n: int):
+    """The vector (n,) with `values` at `rows` and zeros elsewhere, without a scatter."""
+    zero = jnp.zeros((), values.dtype)
+    at = {int(r): i for i, r in enumerate(rows)}
+    return jnp.stack([values[at[i]] if i in at else zero for i in range(n)])
+
+
 def mv(A, x):
     """A x for a small matrix A (n, m) and x (m,), written as the sum of x's scaled columns.
 
@@ -52,8 +65,8 @@ def plant(X, U, force, params: Params):
     X (12,) paper ordering; U (4,) the inputs acting on the body [U1 N, U2..U4 N m];
     force (3,) external inertial force (drag, eq 15) [N]. Returns Ẋ (12,).
     """
-    phi, theta, psi = X[ANG]
-    p, q, r = X[RATE]
+    phi, theta, psi = X[4], X[5], X[9]
+    p, q, r = X[6], X[7], X[11]
     R = rotation(phi, theta, psi)
     acc = (U[0] * R[:, 2] + force) / params.m - jnp.array([0.0, 0.0, params.g])  # eqs 4–5
     tt, cf, sf, ct = jnp.tan(theta), jnp.cos(phi), jnp.sin(phi), jnp.cos(theta)
@@ -64,9 +77,8 @@ def plant(X, U, force, params: Params):
     ])
     omega = jnp.array([p, q, r])
     domega = (-jnp.cross(omega, params.I * omega) + U[1:]) / params.I  # eqs 8–10
-    Xdot = jnp.zeros(12, dtype=X.dtype)
-    Xdot = Xdot.at[POS].set(X[VEL]).at[VEL].set(acc)
-    return Xdot.at[ANG].set(euler_rates).at[RATE].set(domega)
+    rows = np.concatenate([POS, VEL, ANG, RATE])
+    return place(jnp.concatenate([pick(X, VEL), acc, euler_rates, domega]), rows, 12)
 
 
 def terms(X, params: Params):
@@ -118,9 +130,9 @@ def f(X, U, params: Params):
 
 def Bd_pinv(v, params: Params):
     """B_d⁺ v (6,) for v (12,): B_d has diagonal blocks h2, h4, h6, so B_d⁺ picks rows, divides."""
-    return v[DOB_ROWS] / h_diag(params)
+    return pick(v, DOB_ROWS) / h_diag(params)
 
 
 def Bd(d, params: Params):
     """B_d d for d (6,) = [dx, dy, dp, dq, dz, dr]. (12,)"""
-    return jnp.zeros(12, dtype=d.dtype).at[DOB_ROWS].set(h_diag(params) * d)
+    return place(h_diag(params) * d, DOB_ROWS, 12)
