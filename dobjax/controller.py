@@ -15,6 +15,7 @@ from typing import NamedTuple
 import jax.numpy as jnp
 
 from dobjax import model, observer
+from dobjax.vec import mm, mtv, mv, stack
 from dobjax.filters import Filter, at_rest, filter_rate
 from dobjax.params import Config, Gains, Params
 
@@ -37,7 +38,7 @@ def discontinuity(kind: str, eps):
 def solve2(A, b):
     """A⁻¹ b for a 2×2 matrix, by Cramer's rule."""
     det = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
-    return jnp.stack([A[1, 1] * b[0] - A[0, 1] * b[1], A[0, 0] * b[1] - A[1, 0] * b[0]]) / det
+    return stack([A[1, 1] * b[0] - A[0, 1] * b[1], A[0, 0] * b[1] - A[1, 0] * b[0]]) / det
 
 
 def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
@@ -45,7 +46,7 @@ def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
     zero = jnp.zeros(2, dtype=X0.dtype)
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]
-    H = Filter(jnp.stack([h.y for h in H]), jnp.stack([h.dy for h in H]))
+    H = Filter(stack([h.y for h in H]), stack([h.dy for h in H]))
     z0 = observer.initial_state(X0, gains.Ld, params)
     return CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0)
 
@@ -87,22 +88,22 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     dw11 = -k1 * w11 + v1 - y[1]
     z31 = y[2] - t["w"]  # (51)
     z22 = z21 - w21
-    A = model.mm(t["dw"], t["g3"])  # ∂w/∂x3 · g3
-    v3 = solve2(A, dy[2] + model.mv(g2.T, z22) - model.mv(t["dw"], t["f3"]) + k3 * z31)  # (56)
+    A = mm(t["dw"], t["g3"])  # ∂w/∂x3 · g3
+    v3 = solve2(A, dy[2] + mtv(g2, z22) - mv(t["dw"], t["f3"]) + k3 * z31)  # (56)
     dw12 = -k1 * w12 + w21
-    dw21 = -k2 * w21 - w12 + model.mv(g2, v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
+    dw21 = -k2 * w21 - w12 + mv(g2, v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
     z41 = y[3] - x4  # (58)
     z32 = z31 - w31
     z23 = z22 - w22
-    u1 = (dy[3] + model.mv(A.T, z32) - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
+    u1 = (dy[3] + mtv(A, z32) - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
           + l4 * sgn(z41)) / t["g4"]  # (63)
     dw13 = -k1 * w13 + w22
-    dw22 = -k2 * w22 + model.mv(g2, w31) - w13 - l2 * sgn(z22) + l2 * sgn(z23)
-    dw31 = -k3 * w31 + model.mv(A, v3 - y[3]) - model.mv(g2.T, w22)
+    dw22 = -k2 * w22 + mv(g2, w31) - w13 - l2 * sgn(z22) + l2 * sgn(z23)
+    dw31 = -k3 * w31 + mv(A, v3 - y[3]) - mtv(g2, w22)
 
-    U = jnp.stack([u2[0], u1[0], u1[1], u2[1]])
-    filter_in = jnp.stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)
+    U = stack([u2[0], u1[0], u1[1], u2[1]])
+    filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)
     dH = filter_rate(cs.H, filter_in, gains.a)
-    dw = jnp.stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
+    dw = stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
     dz = observer.rate(cs.z, X, U, gains.Ld, params)
     return U, CtrlState(dH, dw, dz), dhat

@@ -12,14 +12,14 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
-from dobjax.model import mv
 from dobjax.params import Params
+from dobjax.vec import array, mv, stack
 
 
 def mixer(params: Params):
     """Rotor thrusts T (4,) → U (4,) for a '+' quad, rotor 1 at the front: U = Mix T."""
     la, c = params.la, params.kd / params.b
-    return jnp.array([
+    return array([
         [1.0, 1.0, 1.0, 1.0],
         [0.0, -la, 0.0, la],
         [-la, 0.0, la, 0.0],
@@ -32,7 +32,7 @@ def unmix(U, params: Params):
     total = U[0] / 4
     roll, pitch = U[1] / (2 * params.la), U[2] / (2 * params.la)
     yaw = U[3] * params.b / (4 * params.kd)
-    return jnp.stack([total - pitch - yaw, total - roll + yaw, total + pitch - yaw,
+    return stack([total - pitch - yaw, total - roll + yaw, total + pitch - yaw,
                       total + roll + yaw])
 
 
@@ -62,7 +62,7 @@ def saturate(U, params: Params, smooth: bool):
 def failure_matrix(lam, params: Params):
     """Eq (17): Ū = Mix · diag(λ, 1, 1, 1) · Mix⁻¹ U (docs/corrections.md §7). (4, 4)"""
     M = mixer(params)
-    eff = jnp.stack([jnp.asarray(lam), 1.0, 1.0, 1.0])
+    eff = stack([jnp.asarray(lam), 1.0, 1.0, 1.0])
     return M @ (eff[:, None] * jnp.linalg.inv(M))
 
 

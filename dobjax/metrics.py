@@ -33,6 +33,7 @@ import jax.numpy as jnp
 from dobjax import model as dynamics
 from dobjax.params import Config, Gains, Params
 from dobjax.sim import fold
+from dobjax.vec import stack
 
 T_SKIP = 1.0  # DOB start-up transient left out of the DOB maxima and bounds (49, 65, 80) [s]
 SETTLE = 10.0  # default start of the late window [s]
@@ -45,7 +46,7 @@ def wrap(a):
 
 def tracking_error(X, setpoint: Params):
     """(4,) e = desired − actual of x, y, z [m] and ψ [rad, wrapped]; X in paper order (eq 21)."""
-    return jnp.stack([setpoint.x1d[0] - X[0], setpoint.x1d[1] - X[1], setpoint.x5d[0] - X[8],
+    return stack([setpoint.x1d[0] - X[0], setpoint.x1d[1] - X[1], setpoint.x5d[0] - X[8],
                       wrap(setpoint.x5d[1] - X[9])])
 
 
@@ -139,7 +140,7 @@ def make_update(model: Params, plant: Params, gains: Gains, sm: Smoothing, settl
     yields its tracking error e (4,) inside the late window and 0 before it (what `sq_late` sums).
     """
     half = 0.5 * sample_dt
-    u_hover = jnp.stack([model.m * model.g, 0.0, 0.0, 0.0])
+    u_hover = stack([model.m * model.g, 0.0, 0.0, 0.0])
     u_scale = jnp.asarray(U_SCALE)
     h = dynamics.h_diag(model)
     tau_b = bound_temperature(gains, sm)
@@ -148,7 +149,7 @@ def make_update(model: Params, plant: Params, gains: Gains, sm: Smoothing, settl
     def update(acc: FlightStats, smp):
         t, X, U = smp["t"], smp["X"], smp["U"]
         e = tracking_error(X, model)
-        sq = jnp.stack([e[:3] @ e[:3], e[:2] @ e[:2], e[2] ** 2, e[3] ** 2])
+        sq = stack([jnp.sum(e[:3] ** 2), jnp.sum(e[:2] ** 2), e[2] ** 2, e[3] ** 2])
         late = t >= settle - half
         skip = t >= T_SKIP - half
         first = acc.n == 0
@@ -164,7 +165,7 @@ def make_update(model: Params, plant: Params, gains: Gains, sm: Smoothing, settl
             n=acc.n + 1, n_late=acc.n_late + late, sq=acc.sq + sq,
             sq_late=acc.sq_late + jnp.where(late, sq, 0.0),
             err_max=jnp.maximum(acc.err_max, jnp.where(
-                late, jnp.stack([jnp.sqrt(sq[0] + 1e-30), jnp.abs(e[3])]), 0.0)),
+                late, stack([jnp.sqrt(sq[0] + 1e-30), jnp.abs(e[3])]), 0.0)),
             effort=acc.effort + jnp.sum(((U - u_hover) / u_scale) ** 2),
             tilt=jnp.maximum(acc.tilt, tl),
             tilt_lse=lse_update(acc.tilt_lse, tl, sm.tilt_tau, True),

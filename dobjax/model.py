@@ -10,6 +10,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from dobjax.params import Params
+from dobjax.vec import array, mv, pick, place, stack
 
 # Index sets of the paper ordering.
 X1, X2, X3, X4, X5, X6 = (slice(i, i + 2) for i in range(0, 12, 2))
@@ -20,39 +21,11 @@ RATE = np.array([6, 7, 11])  # p, q, r
 DOB_ROWS = np.array([2, 3, 6, 7, 10, 11])  # rows of B_d that are non-zero: x2, x4, x6
 
 
-def pick(v, rows):
-    """v[rows] (len(rows),) for fixed rows, as slices: XLA fuses those with their neighbours and
-    merges equal ones, where an index array is a gather of its own."""
-    return jnp.stack([v[i] for i in rows])
-
-
-def place(values, rows, n: int):
-    """The vector (n,) with `values` at `rows` and zeros elsewhere, without a scatter."""
-    zero = jnp.zeros((), values.dtype)
-    at = {int(r): i for i, r in enumerate(rows)}
-    return jnp.stack([values[at[i]] if i in at else zero for i in range(n)])
-
-
-def mv(A, x):
-    """A x for a small matrix A (n, m) and x (m,), written as the sum of x's scaled columns.
-
-    Elementwise on purpose: XLA fuses it with its neighbours, where `A @ x` on a batch of tiny
-    matrices is a library call of its own at every evaluation (on CPU, 11 of them per vector
-    field made up a large share of a step's time; benchmarks/throughput.py).
-    """
-    return sum(A[:, j] * x[j] for j in range(A.shape[1]))
-
-
-def mm(A, B):
-    """A B for small matrices A (n, m), B (m, p), column by column with `mv`."""
-    return jnp.stack([mv(A, B[:, j]) for j in range(B.shape[1])], axis=1)
-
-
 def rotation(phi, theta, psi):
     """Body-to-inertial rotation, eq (1) with R(3,1) = −sθ (ZYX; docs/corrections.md §4)."""
     cf, sf, ct, st, cp, sp = (jnp.cos(phi), jnp.sin(phi), jnp.cos(theta), jnp.sin(theta),
                               jnp.cos(psi), jnp.sin(psi))
-    return jnp.array([
+    return array([
         [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
         [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
         [-st, sf * ct, cf * ct],
@@ -68,15 +41,17 @@ def plant(X, U, force, params: Params):
     phi, theta, psi = X[4], X[5], X[9]
     p, q, r = X[6], X[7], X[11]
     R = rotation(phi, theta, psi)
-    acc = (U[0] * R[:, 2] + force) / params.m - jnp.array([0.0, 0.0, params.g])  # eqs 4–5
+    acc = (U[0] * R[:, 2] + force) / params.m - stack([0.0, 0.0, params.g])  # eqs 4–5
     tt, cf, sf, ct = jnp.tan(theta), jnp.cos(phi), jnp.sin(phi), jnp.cos(theta)
-    euler_rates = jnp.array([  # eq 7
+    euler_rates = stack([  # eq 7
         p + sf * tt * q + cf * tt * r,
         cf * q - sf * r,
         (sf * q + cf * r) / ct,
     ])
-    omega = jnp.array([p, q, r])
-    domega = (-jnp.cross(omega, params.I * omega) + U[1:]) / params.I  # eqs 8–10
+    omega = stack([p, q, r])
+    Iw = params.I * omega
+    gyro = stack([q * Iw[2] - r * Iw[1], r * Iw[0] - p * Iw[2], p * Iw[1] - q * Iw[0]])  # ω × Iω
+    domega = (-gyro + U[1:]) / params.I  # eqs 8–10
     rows = np.concatenate([POS, VEL, ANG, RATE])
     return place(jnp.concatenate([pick(X, VEL), acc, euler_rates, domega]), rows, 12)
 
@@ -93,24 +68,24 @@ def terms(X, params: Params):
     sf, cf, st, ct, tt = jnp.sin(phi), jnp.cos(phi), jnp.sin(theta), jnp.cos(theta), jnp.tan(theta)
     sp, cp = jnp.sin(psi), jnp.cos(psi)
     return dict(
-        g2u=jnp.array([[sp, cp], [-cp, sp]]) / m,
-        w=jnp.array([sf, cf * st]),
-        dw=jnp.array([[cf, 0.0], [-sf * st, cf * ct]]),  # ∂w/∂x3
-        f3=jnp.array([cf * tt * r, -sf * r]),
-        g3=jnp.array([[1.0, sf * tt], [0.0, cf]]),
-        f4=jnp.array([(Iy - Iz) / Ix * q * r, (Iz - Ix) / Iy * p * r]),
-        g4=jnp.array([1.0 / Ix, 1.0 / Iy]),  # diagonal
-        f5=jnp.array([0.0, sf / ct * q]),
-        g5=jnp.array([1.0, cf / ct]),  # diagonal
-        f6=jnp.array([-params.g, (Ix - Iy) / Iz * p * q]),
-        g6=jnp.array([cf * ct / m, 1.0 / Iz]),  # diagonal
+        g2u=array([[sp, cp], [-cp, sp]]) / m,
+        w=stack([sf, cf * st]),
+        dw=array([[cf, 0.0], [-sf * st, cf * ct]]),  # ∂w/∂x3
+        f3=stack([cf * tt * r, -sf * r]),
+        g3=array([[1.0, sf * tt], [0.0, cf]]),
+        f4=stack([(Iy - Iz) / Ix * q * r, (Iz - Ix) / Iy * p * r]),
+        g4=stack([1.0 / Ix, 1.0 / Iy]),  # diagonal
+        f5=stack([0.0, sf / ct * q]),
+        g5=stack([1.0, cf / ct]),  # diagonal
+        f6=stack([-params.g, (Ix - Iy) / Iz * p * q]),
+        g6=stack([cf * ct / m, 1.0 / Iz]),  # diagonal
     )
 
 
 def h_diag(params: Params):
     """Diagonals of h2, h4, h6 stacked: the non-zero entries of B_d, eq (25–26). (6,)"""
     one = jnp.ones(())
-    return jnp.stack([one / params.m, one / params.m, one / params.I[0], one / params.I[1],
+    return stack([one / params.m, one / params.m, one / params.I[0], one / params.I[1],
                       one / params.m, one / params.I[2]])
 
 
@@ -124,7 +99,7 @@ def f(X, U, params: Params):
         t["f3"] + mv(t["g3"], x4),
         t["f4"] + t["g4"] * U[1:3],
         t["f5"] + t["g5"] * x6,
-        t["f6"] + t["g6"] * jnp.stack([U[0], U[3]]),
+        t["f6"] + t["g6"] * stack([U[0], U[3]]),
     ])
 
 

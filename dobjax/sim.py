@@ -30,7 +30,7 @@ import jax.numpy as jnp
 import numpy as np
 from jax.sharding import Mesh, PartitionSpec
 
-from dobjax import controller, faults, wind
+from dobjax import controller, faults, vec, wind
 from dobjax import model as dynamics
 from dobjax.controller import CtrlState
 from dobjax.params import Config, Gains, Params, validate
@@ -116,7 +116,7 @@ def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: P
     else:
         dlag = jnp.zeros_like(s.lag)
     U_body = faults.apply_failure(U_body, t_step, params) if cfg.failure else U_body
-    v = dynamics.pick(s.X, dynamics.VEL)
+    v = vec.pick(s.X, dynamics.VEL)
     v_wind = wind.mean_wind(t, params) if cfg.wind else jnp.zeros(3, dtype=v.dtype)
     if cfg.dryden:
         V = wind.smooth_speed(v - v_wind if cfg.airspeed_turbulence else v, params.V_min)
@@ -125,7 +125,7 @@ def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: P
     else:
         ddryden = jnp.zeros_like(s.dryden)
     windy = cfg.wind or cfg.dryden
-    angles = dynamics.pick(s.X, dynamics.ANG)
+    angles = vec.pick(s.X, dynamics.ANG)
     force = wind.drag(v, v_wind, angles, params) if windy else jnp.zeros(3, v.dtype)
     Xdot = dynamics.plant(s.X, U_body, force, params)
     d = dynamics.Bd_pinv(Xdot - dynamics.f(s.X, U, model), model)
@@ -208,7 +208,7 @@ def rk4(fun, t, s, dt, has_aux: bool = False, remat: bool = False):
 
 
 def _healthy(s: State, hold: Hold | None = None):
-    finite = jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves((s, hold))]))
+    finite = jnp.all(vec.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree.leaves((s, hold))]))
     return finite & jnp.all(jnp.abs(s.X[4:6]) < MAX_TILT)
 
 

@@ -10,8 +10,9 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
-from dobjax.model import mv, rotation
+from dobjax.model import rotation
 from dobjax.params import Params
+from dobjax.vec import mv, stack
 
 N_DRYDEN = 5  # filter states: x first order (1), y and z second order (2 + 2)
 SQRT3 = 3.0**0.5
@@ -39,7 +40,7 @@ def intensities(z, params: Params):
     base = 0.177 + 0.000823 * z
     sigma_xy = sigma_z / base**0.4  # σ_w = σ_z (docs/corrections.md §8)
     L_xy = z / base**1.2
-    return (jnp.stack([sigma_xy, sigma_xy, sigma_z]), jnp.stack([L_xy, L_xy, z]))
+    return (stack([sigma_xy, sigma_xy, sigma_z]), stack([L_xy, L_xy, z]))
 
 
 def smooth_speed(v, v_min):
@@ -61,7 +62,7 @@ def dryden_rates(xi, n, z, V, dt_noise, params: Params):
     """
     sigma, L = intensities(z, params)
     T = L / V
-    K = sigma * jnp.sqrt(T / jnp.pi) * jnp.array([2.0**0.5, 1.0, 1.0])
+    K = sigma * jnp.sqrt(T / jnp.pi) * stack([2.0**0.5, 1.0, 1.0])
     w = n * jnp.sqrt(jnp.pi / dt_noise)  # white noise of PSD π (two-sided)
     ux = xi[0]
     dux = (K[0] * w[0] - ux) / T[0]
@@ -71,12 +72,12 @@ def dryden_rates(xi, n, z, V, dt_noise, params: Params):
 
     dy1, dy2 = second(xi[1], xi[2], T[1], w[1])
     dz1, dz2 = second(xi[3], xi[4], T[2], w[2])
-    out = jnp.stack([
+    out = stack([
         ux,
         K[1] * (xi[1] + SQRT3 * T[1] * xi[2]),
         K[2] * (xi[3] + SQRT3 * T[2] * xi[4]),
     ])
-    return jnp.stack([dux, dy1, dy2, dz1, dz2]), out
+    return stack([dux, dy1, dy2, dz1, dz2]), out
 
 
 def drag(v, v_wind, angles, params: Params):
