@@ -216,6 +216,17 @@ def _where(c, a, b):
     return jax.tree.map(lambda x, y: jnp.where(c, x, y), a, b)
 
 
+def _key_zero(key):
+    """0 computed from `key`. Added to a flight's initial state (and making its `alive` flag),
+    it makes the start batched under vmap over keys, as every later state is: JAX's scan batching
+    rule traces a scan body again whenever a carry that entered unbatched leaves it batched, and
+    the three nested time scans traced the closed loop 2 × 2 × 2 times (lowering took ~20 %
+    longer)."""
+    typed = jax.dtypes.issubdtype(key.dtype, jax.dtypes.prng_key)
+    bits = jax.random.key_data(key) if typed else key
+    return jnp.ravel(bits)[0] * 0
+
+
 def _segment_length(n: int) -> int:
     """The largest divisor of n not above √n: blocks per checkpointed segment."""
     return max(d for d in range(1, math.isqrt(n) + 1) if n % d == 0)
@@ -252,6 +263,8 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
     s0, hold0 = initial_state(cfg, params, gains, model), None
     if every:
         s0, hold0 = initial_hold(s0, key, cfg, params, gains, model)
+    zero = _key_zero(key)  # the flight's start, tied to its key
+    s0, hold0 = jax.tree.map(lambda x: x + zero.astype(x.dtype), (s0, hold0))
     L, ne = cfg.log_every, cfg.noise_every
     n_draws = (ne - math.gcd(L, ne) + L - 1) // ne + 1  # noise samples one block can touch
 
@@ -300,7 +313,7 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
         return (flight, acc), y
 
     n_blocks = cfg.n_log - 1
-    flight0 = (s0, hold0, jnp.asarray(0), jnp.asarray(True))
+    flight0 = (s0, hold0, jnp.asarray(0), zero == 0)  # k unbatched: see `advance`
     if not cfg.checkpoint:
         levels = 0
     else:

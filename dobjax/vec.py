@@ -6,15 +6,18 @@ README, Speed):
   after the stacked one, where every other op keeps it first. The two layouts meet in transposes
   and copies, and XLA computes some fusions twice, once per layout. `stack` concatenates
   instead, so the batch axis stays first everywhere.
-- An index array (`X[np.array([...])]`, `.at[rows].set`) is a gather or a scatter of its own;
-  `pick` and `place` use slices, which fuse with their neighbours.
+- `.at[rows].set` is a scatter of its own; `place` builds the vector from slices and zero
+  blocks, which fuse with their neighbours.
 - `A @ x` on a 2 × 2 matrix per flight is a library call at every evaluation; `mv` and `mm` are
   elementwise.
 """
 
 from __future__ import annotations
 
+import itertools
+
 import jax.numpy as jnp
+import numpy as np
 
 
 def stack(xs):
@@ -28,15 +31,21 @@ def array(rows):
 
 
 def pick(v, rows):
-    """v[rows] (len(rows),) for fixed rows, as slices."""
-    return stack([v[i] for i in rows])
+    """v[rows] (len(rows),) for fixed rows: a gather. Kept as one (not slices): its transpose in
+    the reverse pass is one scatter-add, where slices transpose to a zero-padded array each."""
+    return v[np.asarray(rows)]
 
 
 def place(values, rows, n: int):
-    """The vector (n,) with `values` at `rows` and zeros elsewhere, without a scatter."""
-    zero = jnp.zeros((), values.dtype)
-    at = {int(r): i for i, r in enumerate(rows)}
-    return stack([values[at[i]] if i in at else zero for i in range(n)])
+    """The vector (n,) with `values` at `rows` and zeros elsewhere, without a scatter: runs of
+    consecutive entries of `values` and blocks of zeros, concatenated."""
+    where = {int(r): i for i, r in enumerate(rows)}
+    parts = []
+    for shift, run in itertools.groupby(range(n), lambda i: where[i] - i if i in where else None):
+        run = list(run)
+        parts.append(jnp.zeros(len(run), values.dtype) if shift is None
+                     else values[run[0] + shift:run[-1] + shift + 1])
+    return jnp.concatenate(parts)
 
 
 def mv(A, x):
