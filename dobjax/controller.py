@@ -15,9 +15,9 @@ from typing import NamedTuple
 import jax.numpy as jnp
 
 from dobjax import model, observer
-from dobjax.vec import mm, mtv, mv, stack
 from dobjax.filters import Filter, at_rest, filter_rate
 from dobjax.params import Config, Gains, Params
+from dobjax.vec import mm, mtv, mv, stack
 
 
 class CtrlState(NamedTuple):

@@ -33,7 +33,7 @@ def unmix(U, params: Params):
     roll, pitch = U[1] / (2 * params.la), U[2] / (2 * params.la)
     yaw = U[3] * params.b / (4 * params.kd)
     return stack([total - pitch - yaw, total - roll + yaw, total + pitch - yaw,
-                      total + roll + yaw])
+                  total + roll + yaw])
 
 
 SMOOTH_WIDTH = 0.02  # width w of the smooth thrust limit as a fraction of thrust_max
@@ -62,7 +62,7 @@ def saturate(U, params: Params, smooth: bool):
 def failure_matrix(lam, params: Params):
     """Eq (17): Ū = Mix · diag(λ, 1, 1, 1) · Mix⁻¹ U (docs/corrections.md §7). (4, 4)"""
     M = mixer(params)
-    eff = stack([jnp.asarray(lam), 1.0, 1.0, 1.0])
+    eff = stack([lam, 1.0, 1.0, 1.0])
     return M @ (eff[:, None] * jnp.linalg.inv(M))
 
 

@@ -47,7 +47,7 @@ def wrap(a):
 def tracking_error(X, setpoint: Params):
     """(4,) e = desired − actual of x, y, z [m] and ψ [rad, wrapped]; X in paper order (eq 21)."""
     return stack([setpoint.x1d[0] - X[0], setpoint.x1d[1] - X[1], setpoint.x5d[0] - X[8],
-                      wrap(setpoint.x5d[1] - X[9])])
+                  wrap(setpoint.x5d[1] - X[9])])
 
 
 def tilt(X):

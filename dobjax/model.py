@@ -10,7 +10,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from dobjax.params import Params
-from dobjax.vec import array, mv, pick, place, stack
+from dobjax.vec import array, mv, place, stack
 
 # Index sets of the paper ordering.
 X1, X2, X3, X4, X5, X6 = (slice(i, i + 2) for i in range(0, 12, 2))
@@ -53,7 +53,7 @@ def plant(X, U, force, params: Params):
     gyro = stack([q * Iw[2] - r * Iw[1], r * Iw[0] - p * Iw[2], p * Iw[1] - q * Iw[0]])  # ω × Iω
     domega = (-gyro + U[1:]) / params.I  # eqs 8–10
     rows = np.concatenate([POS, VEL, ANG, RATE])
-    return place(jnp.concatenate([pick(X, VEL), acc, euler_rates, domega]), rows, 12)
+    return place(jnp.concatenate([X[VEL], acc, euler_rates, domega]), rows, 12)
 
 
 def terms(X, params: Params):
@@ -86,7 +86,7 @@ def h_diag(params: Params):
     """Diagonals of h2, h4, h6 stacked: the non-zero entries of B_d, eq (25–26). (6,)"""
     one = jnp.ones(())
     return stack([one / params.m, one / params.m, one / params.I[0], one / params.I[1],
-                      one / params.m, one / params.I[2]])
+                  one / params.m, one / params.I[2]])
 
 
 def f(X, U, params: Params):
@@ -105,7 +105,7 @@ def f(X, U, params: Params):
 
 def Bd_pinv(v, params: Params):
     """B_d⁺ v (6,) for v (12,): B_d has diagonal blocks h2, h4, h6, so B_d⁺ picks rows, divides."""
-    return pick(v, DOB_ROWS) / h_diag(params)
+    return v[DOB_ROWS] / h_diag(params)
 
 
 def Bd(d, params: Params):

@@ -116,7 +116,7 @@ def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: P
     else:
         dlag = jnp.zeros_like(s.lag)
     U_body = faults.apply_failure(U_body, t_step, params) if cfg.failure else U_body
-    v = vec.pick(s.X, dynamics.VEL)
+    v = s.X[dynamics.VEL]
     v_wind = wind.mean_wind(t, params) if cfg.wind else jnp.zeros(3, dtype=v.dtype)
     if cfg.dryden:
         V = wind.smooth_speed(v - v_wind if cfg.airspeed_turbulence else v, params.V_min)
@@ -125,8 +125,7 @@ def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: P
     else:
         ddryden = jnp.zeros_like(s.dryden)
     windy = cfg.wind or cfg.dryden
-    angles = vec.pick(s.X, dynamics.ANG)
-    force = wind.drag(v, v_wind, angles, params) if windy else jnp.zeros(3, v.dtype)
+    force = wind.drag(v, v_wind, s.X[dynamics.ANG], params) if windy else jnp.zeros(3, v.dtype)
     Xdot = dynamics.plant(s.X, U_body, force, params)
     d = dynamics.Bd_pinv(Xdot - dynamics.f(s.X, U, model), model)
     out = dict(U=U, U_applied=U_body, d=d, wind=v_wind, rotor_cmd=faults.unmix(U, params))

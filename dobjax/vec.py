@@ -7,9 +7,11 @@ README, Speed):
   and copies, and XLA computes some fusions twice, once per layout. `stack` concatenates
   instead, so the batch axis stays first everywhere.
 - `.at[rows].set` is a scatter of its own; `place` builds the vector from slices and zero
-  blocks, which fuse with their neighbours.
-- `A @ x` on a 2 × 2 matrix per flight is a library call at every evaluation; `mv` and `mm` are
-  elementwise.
+  blocks, which fuse with their neighbours. Reading rows stays a gather (`X[rows]`): its reverse
+  is one scatter-add, where slices would each transpose to a zero-padded array (value_and_grad
+  ran 1.2× slower with them).
+- `A @ x` on a 2 × 2 matrix per flight is a library call at every evaluation; `mv`, `mtv` and
+  `mm` are elementwise.
 """
 
 from __future__ import annotations
@@ -17,7 +19,6 @@ from __future__ import annotations
 import itertools
 
 import jax.numpy as jnp
-import numpy as np
 
 
 def stack(xs):
@@ -28,12 +29,6 @@ def stack(xs):
 def array(rows):
     """A small matrix from a list of rows of scalars (`jnp.array([[a, b], [c, d]])`), by `stack`."""
     return stack([stack(row) for row in rows])
-
-
-def pick(v, rows):
-    """v[rows] (len(rows),) for fixed rows: a gather. Kept as one (not slices): its transpose in
-    the reverse pass is one scatter-add, where slices transpose to a zero-padded array each."""
-    return v[np.asarray(rows)]
 
 
 def place(values, rows, n: int):

@@ -24,9 +24,7 @@ def test_stack_and_array_match_jax_numpy_and_keep_the_batch_axis_first():
 
 @pytest.mark.parametrize("rows", [[2, 3, 10], [4, 5, 9], [2, 3, 6, 7, 10, 11], [11, 0],
                                   [0, 1, 8, 2, 3, 10, 4, 5, 9, 6, 7, 11]])
-def test_pick_and_place_match_index_arrays(rows):
-    v = jnp.asarray(RNG.normal(size=12))
-    assert np.array_equal(vec.pick(v, rows), v[np.array(rows)])
+def test_place_matches_an_index_array(rows):
     x = jnp.asarray(RNG.normal(size=len(rows)))
     want = np.zeros(12)
     want[rows] = x

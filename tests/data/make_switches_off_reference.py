@@ -13,7 +13,7 @@ from pathlib import Path
 import jax
 import numpy as np
 
-from tuning.io import write_atomic, xla_flags  # noqa: E402
+from tuning.io import write_atomic, xla_flags
 
 jax.config.update("jax_enable_x64", True)
 xla_flags()  # the XLA:CPU flags the tests run with (tests/conftest.py): they move the last bits
