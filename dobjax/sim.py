@@ -360,20 +360,30 @@ def simulate(cfg: Config, params: Params, gains: Gains, key, model_params=None) 
     return _rollout(cfg, params, gains, key, model_params)
 
 
+def over_devices(fn, batched: tuple, n: int, devices=None):
+    """`fn`, which its caller vmaps over axis 0 of the arguments flagged in `batched` (n long),
+    split with `shard_map` over the most local `devices` that divide n; `fn` itself on one.
+
+    Each device flies its share of the batch; the other arguments are copied to every device.
+    Under autodiff the cotangent of a copied argument is summed over the devices."""
+    devices = tuple(jax.local_devices() if devices is None else devices)
+    d = max(k for k in range(1, min(n, len(devices)) + 1) if n % k == 0) if n else 1
+    if d == 1:
+        return fn
+    batch, whole = PartitionSpec("batch"), PartitionSpec()
+    return jax.shard_map(fn, mesh=Mesh(np.array(devices[:d]), ("batch",)), out_specs=batch,
+                         in_specs=tuple(batch if b else whole for b in batched), check_vma=False)
+
+
 @functools.cache
 def _batched(cfg: Config, params_axis, devices: tuple):
-    """jit(vmap(rollout)), split over `devices` with `shard_map` when there are several."""
+    """jit(vmap(rollout)), split over `devices` (as many as the padded batch is a multiple of)."""
     def run(params, gains, keys, model_params):
         return jax.vmap(rollout, in_axes=(None, params_axis, None, 0, None))(cfg, params, gains,
                                                                             keys, model_params)
 
-    if len(devices) == 1:
-        return jax.jit(run)
-    mesh = Mesh(np.array(devices), ("batch",))
-    batch, whole = PartitionSpec("batch"), PartitionSpec()
-    return jax.jit(jax.shard_map(run, mesh=mesh, out_specs=batch, check_vma=False,
-                                 in_specs=(batch if params_axis == 0 else whole, whole, batch,
-                                           whole)))
+    return jax.jit(over_devices(run, (params_axis == 0, False, True, False), len(devices),
+                                devices))
 
 
 def _pad(tree, n: int):

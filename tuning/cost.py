@@ -40,6 +40,7 @@ import jax.numpy as jnp
 
 from dobjax import metrics
 from dobjax.params import Config, Gains, Params
+from dobjax.sim import over_devices
 
 OBJECTIVES = ("mean", "cvar", "mean+cvar")
 
@@ -118,11 +119,13 @@ def sample_dt(cfg: Config) -> float:
 def batch_stats(cfg: Config, cc: CostConfig, model: Params, plants: Params, gains: Gains, keys,
                 settle, fly=metrics.flight_stats):
     """`metrics.flight_stats` (or `fly`, e.g. `metrics.flight_errors`) vmapped over the plants'
-    and keys' leading axis."""
-    def one(plant, key):
-        return fly(cfg, model, plant, gains, key, settle, cc.smoothing)
+    and keys' leading axis, split over the local devices (`dobjax.sim.over_devices`)."""
+    def run(plants, keys, gains, model, settle):
+        return jax.vmap(lambda p, k: fly(cfg, model, p, gains, k, settle, cc.smoothing))(plants,
+                                                                                        keys)
 
-    return jax.vmap(one)(plants, keys)
+    split = over_devices(run, (True, True, False, False, False), keys.shape[0])
+    return split(plants, keys, gains, model, settle)
 
 
 def raw_cost(cc: CostConfig, stats: metrics.FlightStats):

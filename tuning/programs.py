@@ -29,8 +29,10 @@ from pathlib import Path
 import jax
 import jax.numpy as jnp
 import jaxlib
+import numpy as np
 import optax
 from jax import export
+from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from tuning.io import write_atomic
 
@@ -86,14 +88,17 @@ class _Program:
     def __init__(self, exported, out_tree, key_impls):
         self.call, self.dtypes = jax.jit(exported.call), [a.dtype for a in exported.in_avals]
         self.out_tree, self.key_impls = out_tree, key_impls
+        devices = jax.devices()[:exported.nr_devices]  # a program split over several devices
+        self.place = devices[0] if len(devices) == 1 else NamedSharding(
+            Mesh(np.array(devices), ("batch",)), PartitionSpec())  # takes its arguments on each
 
     def flat(self, leaves) -> list:
-        """The exported program's arguments: key data for keys, strongly typed, on one device, so
-        that neither a weakly typed argument (a Python float) nor one not yet placed on a device
-        compiles a second program."""
+        """The exported program's arguments: key data for keys, strongly typed, on its device(s),
+        so that neither a weakly typed argument (a Python float) nor one not yet placed on a
+        device compiles a second program."""
         flat = [jax.lax.convert_element_type(x, dtype)
                 for x, dtype in zip(_key_data(leaves, self.key_impls), self.dtypes)]
-        return jax.device_put(flat, jax.devices()[0])
+        return jax.device_put(flat, self.place)
 
     def __call__(self, leaves):
         return jax.tree.unflatten(self.out_tree, self.call(*self.flat(leaves)))

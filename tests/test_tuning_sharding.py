@@ -1,0 +1,61 @@
+"""The tuner's training flights are split over the local devices (`dobjax.sim.over_devices`):
+float32, the loss and its gradient on 2 CPU devices equal 1 device's to rounding, and a program
+split over 2 devices is kept and called by `tuning.programs` as a one-device one is.
+
+Each run is a fresh interpreter, since the CPU device count is fixed when JAX starts (and this
+test process runs in float64 on one device).
+"""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# The tuner's own value_and_grad (`optimize.make_value_and_grad`, a `programs.cached_jit`) on 4
+# training flights of scenario 3 (sensor noise, motor limits, rotor lag: every code path).
+SCRIPT = r"""
+import json, pathlib
+import jax, numpy as np
+from tuning import io, optimize
+
+io.configure_jax()
+args = optimize.parse_args(["--scenario", "scenario3", "--seeds", "4", "--horizon", "1.5",
+                            "--settle", "0.5", "--law", "sat", "--tune-filters"])
+_, cc, cfgs, problems, _, base = optimize.setup(args)
+vg = optimize.make_value_and_grad(cfgs, cc, base, "reverse")
+(val, aux), grad = vg(optimize.to_theta(base, True), problems)
+cache = jax.config.jax_compilation_cache_dir
+kept = list((pathlib.Path(cache) / "programs").glob("*.bin")) if cache else []
+print(json.dumps(dict(devices=jax.local_device_count(), x64=jax.config.jax_enable_x64,
+                      loss=float(val), kept=len(kept),
+                      grad={k: np.asarray(v, float).ravel().tolist() for k, v in grad.items()})))
+"""
+
+
+def run(devices: int, cache: str) -> dict:
+    env = dict(os.environ, XLA_FLAGS=f"--xla_force_host_platform_device_count={devices}",
+               JAX_PLATFORMS="cpu", JAX_ENABLE_X64="0", DOBJAX_CACHE_DIR=cache)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")])
+    proc = subprocess.run([sys.executable, "-c", SCRIPT], env=env, capture_output=True,
+                          text=True, timeout=600, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def test_loss_and_gradient_on_two_devices_equal_one_device_to_rounding(tmp_path):
+    one = run(1, "")
+    two = run(2, str(tmp_path / "cache"))  # kept on disk and called as a 2-device program
+    assert (one["devices"], two["devices"], one["x64"], two["x64"]) == (1, 2, False, False)
+    assert (one["kept"], two["kept"]) == (0, 2)  # the paper's reference and value_and_grad
+    assert abs(two["loss"] - one["loss"]) <= 1e-5 * abs(one["loss"])
+    for name, g in one["grad"].items():
+        g, h = np.asarray(g), np.asarray(two["grad"][name])
+        # float32 rounding carried through a 1.5 s closed loop and its reverse pass ...
+        np.testing.assert_allclose(h, g, rtol=1e-4, atol=1e-4 * np.max(np.abs(g)), err_msg=name)
+    # ... far below the gradient itself
+    assert max(np.max(np.abs(g)) for g in one["grad"].values()) > 1e-3
