@@ -219,12 +219,8 @@ def test_flight_weights_reproduce_the_aggregate():
     J = jnp.array([0.5, 2.0, 1.0, 4.0, 0.1, 3.0, 0.2, 0.7])
     for objective in cost.OBJECTIVES:
         cc = cost.CostConfig(objective=objective, alpha=0.25)
-        for ok, mean in ((jnp.ones(8, bool), 11.5 / 8), (jnp.arange(8) != 6, 11.3 / 7)):
-            J_ok = jnp.where(ok, J, 0.0)  # a flight the paper's gains lose costs 0
-            w = curvature.flight_weights(cc, J_ok, ok)
-            # by hand: the mean over the flights ok, CVaR of the 2 worst (4, 3) = 3.5
-            want = {"mean": mean, "cvar": 3.5, "mean+cvar": 0.5 * (mean + 3.5)}[objective]
-            assert float(w @ J_ok) == pytest.approx(want)
-            assert float(cost.aggregate(cc, J_ok, ok)) == pytest.approx(want)
-
-
+        w = curvature.flight_weights(cc, J)
+        # by hand: mean 11.5 / 8 = 1.4375, CVaR of the 2 worst (4, 3) = 3.5
+        want = {"mean": 1.4375, "cvar": 3.5, "mean+cvar": 0.5 * (1.4375 + 3.5)}[objective]
+        assert float(w @ J) == pytest.approx(want)
+        assert float(cost.aggregate(cc, J)) == pytest.approx(want)

@@ -119,15 +119,10 @@ def test_no_nan_gradient_in_tuning_box(problem):
 
 def test_cvar_is_mean_of_worst_fraction():
     J = jnp.array([1.0, 4.0, 2.0, 3.0, 0.5, 0.25, 8.0, 0.0])
-    ok = jnp.ones(8, bool)
-    assert float(cost.aggregate(cost.CostConfig(objective="cvar", alpha=0.25), J, ok)) == 6.0
-    assert float(cost.aggregate(cost.CostConfig(objective="mean"), J, ok)) == \
-        pytest.approx(18.75 / 8)
-    both = cost.aggregate(cost.CostConfig(objective="mean+cvar", alpha=0.25), J, ok)
+    assert float(cost.aggregate(cost.CostConfig(objective="cvar", alpha=0.25), J)) == 6.0
+    assert float(cost.aggregate(cost.CostConfig(objective="mean"), J)) == pytest.approx(18.75 / 8)
+    both = cost.aggregate(cost.CostConfig(objective="mean+cvar", alpha=0.25), J)
     assert float(both) == pytest.approx(0.5 * (6.0 + 18.75 / 8))
-    # the last flight left out (the paper's gains lost it: its J is 0): the mean is over 7
-    assert float(cost.aggregate(cost.CostConfig(objective="mean"), J, ok.at[7].set(False))) == \
-        pytest.approx(18.75 / 7)
 
 
 def test_raw_cost_is_the_late_mean_square_error():
@@ -229,39 +224,15 @@ def _online_smooth_margins(traj, gains, params, rel):
 
 
 def test_diverging_flights_are_counted_not_nan():
-    """The baseline at L_d = 4 diverges in scenario 2 (paper §4), where the baseline's own gains
-    fly: the loss stays finite (l = 0 there: no bound-condition penalty, and no 0/0 in its
-    log-sum-exp), each lost flight costs the cap, and both are counted."""
+    """The baseline at L_d = 4 diverges in scenario 2 (paper §4): the loss stays finite (l = 0
+    there: no bound-condition penalty, and no 0/0 in its log-sum-exp)."""
     cfg, nominal, _ = scenarios.scenario2("baseline", Ld=[4.0] * 6, horizon=4.0, disc="tanh")
-    flying = scenarios.baseline_gains()
+    gains = scenarios.baseline_gains()._replace(Ld=np.full(6, 4.0))
     cc = cost.CostConfig()
-    prob = training.problem(cfg, cc, nominal, (), 0.0, 0, 2, flying)
-    assert np.all(np.asarray(prob.ref.ok))
-    val, aux = LOSS((cfg,), cc, (prob,), flying._replace(Ld=np.full(6, 4.0)))
+    prob = training.problem(cfg, cc, nominal, (), 0.0, 0, 2, gains)  # every reference flight
+    val, aux = LOSS((cfg,), cc, (prob,), gains)
     assert np.isfinite(float(val)) and int(aux["n_diverged"]) == 2
     assert float(aux["objective"]) == cc.cap and float(aux["pen_bound"]) == 0.0
-
-
-def test_a_flight_the_paper_loses_is_left_out_of_the_objective_and_the_count(problem):
-    """With only flight i flown by the paper's gains (ref.ok), the objective is that of the
-    problem made of flight i alone, whatever the other flight costs (each i in turn, so the
-    worse flight is left out once: the CVaR sees it), and a gain set that loses both flights
-    counts one divergence."""
-    cfgs, cc, (prob,), gains, _ = problem
-    tuned = gains._replace(k=gains.k * 1.2)
-    lost = gains._replace(k=gains.k * math.exp(3.0))  # diverges on both flights
-    both = float(LOSS(cfgs, cc, (prob,), tuned)[1]["objective"])
-    for i in (0, 1):
-        ref = prob.ref._replace(ok=jnp.arange(2) == i)
-        cut = jax.tree.map(lambda a: a[i:i + 1], (prob.plants, prob.keys,
-                                                  prob.ref._replace(J=None)))
-        alone = prob._replace(plants=cut[0], keys=cut[1], ref=cut[2]._replace(J=prob.ref.J))
-        obj = [float(LOSS(cfgs, cc, (p,), tuned)[1]["objective"])
-               for p in (prob._replace(ref=ref), alone)]
-        assert obj[0] == pytest.approx(obj[1], rel=1e-6)
-        assert abs(both - obj[1]) > 1e-3  # the other flight counts where the paper flies it
-        assert int(LOSS(cfgs, cc, (prob._replace(ref=ref),), lost)[1]["n_diverged"]) == 1
-    assert int(LOSS(cfgs, cc, (prob,), lost)[1]["n_diverged"]) == 2
 
 
 def _fake_vg(losses):

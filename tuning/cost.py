@@ -12,12 +12,6 @@ Per flight, against the raw set-point, over the late window t ≥ settle of its 
 divided by the paper gains' mean J on the same flights (so the paper scores ≈ 1 and the penalty
 weights mean the same in every scenario), capped smoothly at `cap`; a diverged flight costs `cap`.
 Over flights: the mean, the CVaR (mean of the worst α), or their average (default `mean+cvar`).
-A flight the paper's gains lose is left out of the objective (J = 0, and the mean is over the
-others), and the safeguard counts only the flights lost that the paper's gains fly
-(`n_diverged`): the gate asks for no more divergences than the paper's, not for rescues, and a
-rescue priced at the cap made each of them a cliff. The rescued flights of the slow-lag corner of
-scenario 3 survive or not by a hair (docs/tuning.md): a step of 0.3 % in every log-gain lost one
-of them again, the loss jumped by the cap, and the safeguard refused every step after it.
 
 Penalties (squared hinges, each on a smooth figure whose exact counterpart the reports print;
 over the flights that did not diverge — a diverged flight is priced by the cap — as in the gate):
@@ -143,9 +137,8 @@ def raw_cost(cc: CostConfig, stats: metrics.FlightStats):
 
 def flight_costs(cc: CostConfig, raw, diverged, ref: Reference):
     """Each flight's relative cost: raw J / the paper's, capped smoothly at `cap`; `cap` if it
-    diverged; 0 (left out) on a flight the paper's gains lose."""
-    J = jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(raw / ref.J / cc.cap))
-    return jnp.where(ref.ok, J, 0.0)
+    diverged."""
+    return jnp.where(diverged, cc.cap, cc.cap * jnp.tanh(raw / ref.J / cc.cap))
 
 
 def chatter(cfg: Config, stats: metrics.FlightStats):
@@ -153,13 +146,12 @@ def chatter(cfg: Config, stats: metrics.FlightStats):
     return stats.tv / metrics.duration(stats, sample_dt(cfg))[..., None]
 
 
-def aggregate(cc: CostConfig, J, ok):
-    """Mean over the flights `ok` (the paper's gains fly them), CVaR_α (mean of the worst
-    round(α B) of all B), or their average."""
+def aggregate(cc: CostConfig, J):
+    """Mean, CVaR_α, or their average over the flights (leading axis)."""
     n_tail = max(1, int(round(cc.alpha * J.shape[0])))
     cvar = jnp.mean(jax.lax.top_k(J, n_tail)[0])
-    mean = healthy_mean(J, ok)
-    return {"mean": mean, "cvar": cvar, "mean+cvar": 0.5 * (mean + cvar)}[cc.objective]
+    return {"mean": jnp.mean(J), "cvar": cvar, "mean+cvar": 0.5 * (jnp.mean(J) + cvar)}[
+        cc.objective]
 
 
 def over(x, limit):
@@ -224,11 +216,11 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
     stats, diverged = batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
                                   prob.settle)
     J = flight_costs(cc, raw_cost(cc, stats), diverged, prob.ref)
-    obj = aggregate(cc, J, prob.ref.ok)
+    obj = aggregate(cc, J)
     terms, r = penalty_terms(cfg, cc, prob, gains, stats, diverged)
     pen = {k: terms[k].value() if k in terms else 0.0 for k in PENALTIES}
     penalty = sum(pen.values())
-    aux = dict(objective=obj, penalty=penalty, rel_margin=r, n_diverged=jnp.sum(diverged & prob.ref.ok),
+    aux = dict(objective=obj, penalty=penalty, rel_margin=r, n_diverged=jnp.sum(diverged),
                **{f"pen_{k}": v for k, v in pen.items()})
     return obj + penalty, aux
 

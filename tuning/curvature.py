@@ -175,14 +175,14 @@ def _safe_sqrt(x):
     return jnp.where(pos, jnp.sqrt(jnp.where(pos, x, 1.0)), 0.0)
 
 
-def flight_weights(cc: cost.CostConfig, J, ok):
-    """w (B,) with Σ w_i J_i = `cost.aggregate(cc, J, ok)`: the mean over the flights `ok`, the
-    CVaR of the worst α (weight 1/k on the k worst flights), or their average. Constant between
-    changes of the worst-k set, so it carries no gradient (as `lax.top_k`'s selection)."""
+def flight_weights(cc: cost.CostConfig, J):
+    """w (B,) with Σ w_i J_i = `cost.aggregate(cc, J)`: the mean, the CVaR of the worst α
+    (weight 1/k on the k worst flights), or their average. Constant between changes of the
+    worst-k set, so it carries no gradient (as `lax.top_k`'s selection)."""
     B = J.shape[0]
     k = max(1, int(round(cc.alpha * B)))
     tail = jnp.zeros(B, J.dtype).at[jax.lax.top_k(jax.lax.stop_gradient(J), k)[1]].set(1.0 / k)
-    mean = jnp.where(ok, 1.0, 0.0).astype(J.dtype) / jnp.maximum(jnp.sum(ok), 1)
+    mean = jnp.full(B, 1.0 / B, J.dtype)
     return {"mean": mean, "cvar": tail, "mean+cvar": 0.5 * (mean + tail)}[cc.objective]
 
 
@@ -192,25 +192,24 @@ def problem_residuals(cfg, cc: cost.CostConfig, prob: cost.Problem, gains):
     The flight costs are written as the squares they are: flight i's late tracking error at every
     logged sample, e_pos and √w_ψ e_ψ, scaled by √(w_i J_i / (raw_i n_late)) (J_i the capped
     relative cost, raw_i its raw value, w_i its weight in the aggregate), so Σ_t r² = w_i J_i; one
-    more residual per flight holds the effort term (w_u) or, for a diverged flight, √(w_i J_i)
-    (J_i the cap, or 0 on a flight the paper's gains lose too).
+    more residual per flight holds the effort term (w_u) or, for a diverged flight, √(w_i cap).
     Then the penalties' residuals (`cost.penalty_terms`: bounds 49/65/80, tilt per flight,
     chattering per channel, saturation with motor limits)."""
     stats, err, diverged = cost.batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
                                             prob.settle, fly=metrics.flight_errors)
     raw = cost.raw_cost(cc, stats)
     J = cost.flight_costs(cc, raw, diverged, prob.ref)
-    w = flight_weights(cc, J, prob.ref.ok)
+    w = flight_weights(cc, J)
     healthy = ~diverged & (raw > 0)
     c = jnp.where(healthy, w * J / jnp.where(healthy, raw, 1.0), 0.0)  # (B,) Σ_t r² = c raw
     per_sample = err * jnp.sqrt(jnp.asarray([[[1.0, 1.0, 1.0, cc.w_psi]]], err.dtype))
     per_sample = per_sample * _safe_sqrt(c / jnp.maximum(stats.n_late, 1))[:, None, None]
-    per_flight = jnp.where(diverged, _safe_sqrt(w * J),  # J: the cap, or 0 if the paper lost it
+    per_flight = jnp.where(diverged, _safe_sqrt(w * cc.cap),
                            _safe_sqrt(c * cc.w_u * stats.effort / stats.n))
     terms, _ = cost.penalty_terms(cfg, cc, prob, gains, stats, diverged)
     parts = [jnp.where(diverged[:, None, None], 0.0, per_sample).ravel(), per_flight]
     parts += [terms[k].residuals() for k in cost.PENALTIES if k in terms]
-    return jnp.concatenate(parts), jnp.sum(diverged & prob.ref.ok)
+    return jnp.concatenate(parts), jnp.sum(diverged)
 
 
 def residuals(obj: Objective, theta, problems, base):
