@@ -367,7 +367,7 @@ def over_devices(fn, batched: tuple, n: int, devices=None):
     Each device flies its share of the batch; the other arguments are copied to every device.
     Under autodiff the cotangent of a copied argument is summed over the devices."""
     devices = tuple(jax.local_devices() if devices is None else devices)
-    d = max(k for k in range(1, min(n, len(devices)) + 1) if n % k == 0) if n else 1
+    d = max(k for k in range(1, len(devices) + 1) if n % k == 0)  # 1 always divides
     if d == 1:
         return fn
     batch, whole = PartitionSpec("batch"), PartitionSpec()
