@@ -107,6 +107,8 @@ CASES = [
     ("benchmarks.throughput", "--batches 1 0", "--batches"),
     ("benchmarks.throughput", "--repeats -1", "--repeats"),
     ("benchmarks.throughput", "--numpy-horizon 0", "--numpy-horizon"),
+    ("benchmarks.layout", "--batch 0", "--batch"),
+    ("benchmarks.layout", "--rounds -1", "--rounds"),
 ]
 
 
