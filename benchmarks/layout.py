@@ -10,7 +10,9 @@ vmapped over `--batch` flights on one CPU device (float32):
 - **scalars, stacked**: the same equations on scalars, stacked into X (12,) at every step;
 - **scalars, tuple state**: the same scalars, with the state carried as a tuple of 12 of them, so
   no step concatenates anything.
-All three must agree to float32 rounding (checked before timing). The figures are CPU seconds,
+Each is timed forward and as value_and_grad of Σ X_final² with respect to X0 (the reverse pass
+stores every step). All three must agree to float32 rounding, forward and gradient (checked
+before timing). The figures are CPU seconds,
 best of 5 calls per round, with the rounds interleaved: the machine's speed drifts by up to 1.6×
 within a minute, so only ratios within one round mean anything.
 
@@ -76,7 +78,7 @@ def inputs(X):
 
 
 def programs(p, steps: int) -> dict:
-    """{name: jitted function of X0 (batch, 12) -> X_final (batch, 12)}."""
+    """{name: function of X0 (batch, 12) -> X_final (batch, 12)}, vmapped, not jitted."""
     import jax
     import jax.numpy as jnp
 
@@ -100,7 +102,7 @@ def programs(p, steps: int) -> dict:
                      zip(X, plant_scalars(X, U, F, p), f_scalars(X, U, p))), None
 
     def scan(body, to, back):
-        return jax.jit(jax.vmap(lambda x: back(jax.lax.scan(body, to(x), None, length=steps)[0])))
+        return jax.vmap(lambda x: back(jax.lax.scan(body, to(x), None, length=steps)[0]))
 
     same = lambda x: x  # noqa: E731
     return {"vector": scan(vector, same, same),
@@ -119,6 +121,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     check_flags(args, positive=("batch", "steps", "rounds"))
     import jax
+    import jax.numpy as jnp
     import numpy as np
 
     from benchmarks.throughput import load, machine
@@ -126,12 +129,17 @@ def main(argv=None) -> int:
 
     _, params, _ = scenarios.scenario1()
     X0 = 0.1 * jax.random.normal(jax.random.PRNGKey(0), (args.batch, 12))
-    progs = programs(params, args.steps)
-    finals = {name: np.asarray(jax.block_until_ready(fn(X0))) for name, fn in progs.items()}
-    for name, X in finals.items():
-        err = np.max(np.abs(X - finals["vector"])) / np.max(np.abs(finals["vector"]))
-        if not err < 1e-5:
-            raise ValueError(f"{name} disagrees with the vector form: {err:.1e} relative")
+    progs = {}
+    for name, fn in programs(params, args.steps).items():
+        progs[name, "forward"] = jax.jit(fn)
+        progs[name, "value_and_grad"] = jax.jit(jax.value_and_grad(lambda x, f=fn: jnp.sum(f(x)**2)))
+    results = {k: jax.tree.map(np.asarray, jax.block_until_ready(fn(X0))) for k, fn in progs.items()}
+    for (name, kind), r in results.items():
+        ref = results["vector", kind]
+        got, want = (r, ref) if kind == "forward" else (r[1], ref[1])  # the gradient
+        err = np.max(np.abs(got - want)) / np.max(np.abs(want))
+        if not err < (1e-5 if kind == "forward" else 1e-4):  # float32 rounding over the steps
+            raise ValueError(f"{name} disagrees with the vector form ({kind}): {err:.1e} relative")
     lines = []
 
     def say(line):
@@ -144,15 +152,17 @@ def main(argv=None) -> int:
 
     for r in range(args.rounds):
         times = {}
-        for name, fn in progs.items():
+        for key, fn in progs.items():
             best = float("inf")
             for _ in range(5):
                 t0 = time.process_time()
                 jax.block_until_ready(fn(X0))
                 best = min(best, time.process_time() - t0)
-            times[name] = best
-        say(f"round {r + 1}: " + ", ".join(f"{n} {t * 1e3:.1f} ms ({times['vector'] / t:.2f}x)"
-                                            for n, t in times.items()))
+            times[key] = best
+        for kind in ("forward", "value_and_grad"):
+            say(f"round {r + 1}, {kind}: " + ", ".join(
+                f"{n} {times[n, kind] * 1e3:.1f} ms ({times['vector', kind] / times[n, kind]:.2f}x)"
+                for n, k in times if k == kind))
     say(load())
     if args.out:
         write_atomic(args.out, "\n".join(lines) + "\n")
