@@ -18,7 +18,8 @@ within a minute, so only ratios within one round mean anything.
 
 What it showed (README, Speed): a concatenation whose entries share costly terms (sin φ, 1/cos θ)
 recomputes them per entry, since XLA:CPU fuses each entry's whole expression into the
-concatenation. The per-flight vectors of the closed loop are such concatenations.
+concatenation; on this small function a state of scalars pays. The whole closed loop written on
+scalars did not (a prototype, README): XLA:CPU made three times as many kernels per stage.
 """
 
 from __future__ import annotations
