@@ -28,13 +28,18 @@ import argparse
 import sys
 import time
 
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from benchmarks.throughput import load, machine
+from dobjax import model, scenarios
+from dobjax.vec import stack
 from tuning.io import check_flags, cli_errors, write_atomic
 
 
 def plant_scalars(X, U, F, p):
     """Eqs (2–10) on scalars: X, U, F tuples of 12, 4 and 3. Returns Ẋ as a tuple of 12."""
-    import jax.numpy as jnp
-
     _, _, vx, vy, phi, th, wp, wq, _, psi, vz, wr = X
     U1, U2, U3, U4 = U
     cf, sf, ct, st, cp, sp = (jnp.cos(phi), jnp.sin(phi), jnp.cos(th), jnp.sin(th),
@@ -56,8 +61,6 @@ def plant_scalars(X, U, F, p):
 
 def f_scalars(X, U, p):
     """The controller's model f(x, u), eqs (24–26), on scalars. Returns a tuple of 12."""
-    import jax.numpy as jnp
-
     _, _, vx, vy, phi, th, wp, wq, _, psi, vz, wr = X
     sf, cf, st, ct, sp, cp = (jnp.sin(phi), jnp.cos(phi), jnp.sin(th), jnp.cos(th),
                               jnp.sin(psi), jnp.cos(psi))
@@ -80,12 +83,6 @@ def inputs(X):
 
 def programs(p, steps: int) -> dict:
     """{name: function of X0 (batch, 12) -> X_final (batch, 12)}, vmapped, not jitted."""
-    import jax
-    import jax.numpy as jnp
-
-    from dobjax import model
-    from dobjax.vec import stack
-
     h = 1e-3
 
     def vector(X, _):
@@ -121,13 +118,6 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="", help="also write the report here (default: stdout only)")
     args = ap.parse_args(argv)
     check_flags(args, positive=("batch", "steps", "rounds"))
-    import jax
-    import jax.numpy as jnp
-    import numpy as np
-
-    from benchmarks.throughput import load, machine
-    from dobjax import scenarios
-
     _, params, _ = scenarios.scenario1()
     X0 = 0.1 * jax.random.normal(jax.random.PRNGKey(0), (args.batch, 12))
     progs = {}
