@@ -88,9 +88,8 @@ class _Program:
     def __init__(self, exported, out_tree, key_impls):
         self.call, self.dtypes = jax.jit(exported.call), [a.dtype for a in exported.in_avals]
         self.out_tree, self.key_impls = out_tree, key_impls
-        devices = jax.devices()[:exported.nr_devices]  # a program split over several devices
-        self.place = devices[0] if len(devices) == 1 else NamedSharding(
-            Mesh(np.array(devices), ("batch",)), PartitionSpec())  # takes its arguments on each
+        devices = np.array(jax.devices()[:exported.nr_devices])  # one, or those it is split over
+        self.place = NamedSharding(Mesh(devices, ("batch",)), PartitionSpec())  # each takes all
 
     def flat(self, leaves) -> list:
         """The exported program's arguments: key data for keys, strongly typed, on its device(s),
