@@ -6,6 +6,9 @@ docs/corrections.md are applied (§2, §3): eqs (45) and (63) use the filter *ra
 
 The baseline of ref. [32] (docs/corrections.md §10) is the same law with no discontinuous terms
 and no reference prefilters H1, H5: the set-point enters directly with zero derivative.
+
+Beyond the paper, the law's output U_d passes through the actuator lead (`lead`, docs/lead.md):
+with `Gains.lead` = 1, its default, U = U_d exactly.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ class CtrlState(NamedTuple):
     H: Filter  # y, dy (6, 2): command filters H1..H6 (eqs 34, 41, 52, 59, 68, 74)
     w: jnp.ndarray  # (7, 2) compensators w11, w12, w13, w21, w22, w31, w51
     z: jnp.ndarray  # (6,) DOB state, eq (27)
+    u: jnp.ndarray  # (4,) the lead's motor model: the wrench motors of pole p̂ would apply
 
 
 def discontinuity(kind: str, eps):
@@ -41,18 +45,42 @@ def solve2(A, b):
     return stack([A[1, 1] * b[0] - A[0, 1] * b[1], A[0, 0] * b[1] - A[1, 0] * b[0]]) / det
 
 
-def initial_state(X0, gains: Gains, params: Params) -> CtrlState:
-    """H1, H5 at rest at the initial outputs; everything else 0; d̂(0) = 0 (docs/values.md)."""
+def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
+    """H1, H5 at rest at the initial outputs; compensators 0; d̂(0) = 0 (docs/values.md); the
+    lead's motor model at rest at the first command, so that U(0) = U_d(0)."""
     zero = jnp.zeros(2, dtype=X0.dtype)
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]
     H = Filter(stack([h.y for h in H]), stack([h.dy for h in H]))
     z0 = observer.initial_state(X0, gains.Ld, params)
-    return CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0)
+    cs = CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0, jnp.zeros(4, dtype=X0.dtype))
+    return cs._replace(u=law(X0, cs, gains, params, cfg)[0])
+
+
+def lead(U_d, u, L, params: Params):
+    """Actuator lead (docs/lead.md): U = U_d + (L − 1)(U_d − û), û̇ = L p̂ (U_d − û).
+
+    û is what motors of the model's lag pole p̂ (`params.lag_pole`) apply under U. Started at
+    rest, they then apply û exactly: a first-order lag of U_d with pole L p̂ instead of p̂. As a
+    filter U_d → U it is (1 + s/p̂) / (1 + s/(L p̂)): phase lead for L > 1, lag for L < 1.
+    Returns (U, û̇).
+    """
+    e = U_d - u
+    return U_d + (L - 1.0) * e, L * params.lag_pole * e
 
 
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
-    """Control law and controller dynamics. Returns (U (4,), CtrlState rate, d̂ (6,))."""
+    """Control law, actuator lead and controller dynamics. Returns (U (4,), CtrlState rate,
+    d̂ (6,)). The DOB is driven by U, the command the motors receive."""
+    U_d, dH, dw, dhat = law(X, cs, gains, params, cfg)
+    U, du = lead(U_d, cs.u, gains.lead, params)
+    dz = observer.rate(cs.z, X, U, gains.Ld, params)
+    return U, CtrlState(dH, dw, dz, du), dhat
+
+
+def law(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
+    """The paper's control law, eqs (32–80). Returns (U_d (4,), command-filter rates,
+    compensator rates (7, 2), d̂ (6,))."""
     k1, k2, k3, k4, k5, k6 = (gains.k[i] for i in range(6))
     baseline = cfg.controller == "baseline"
     sgn = discontinuity(cfg.disc, gains.eps)
@@ -101,9 +129,8 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     dw22 = -k2 * w22 + mv(g2, w31) - w13 - l2 * sgn(z22) + l2 * sgn(z23)
     dw31 = -k3 * w31 + mv(A, v3 - y[3]) - mtv(g2, w22)
 
-    U = stack([u2[0], u1[0], u1[1], u2[1]])
+    U_d = stack([u2[0], u1[0], u1[1], u2[1]])
     filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)
     dH = filter_rate(cs.H, filter_in, gains.a)
     dw = stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
-    dz = observer.rate(cs.z, X, U, gains.Ld, params)
-    return U, CtrlState(dH, dw, dz), dhat
+    return U_d, dH, dw, dhat

@@ -59,13 +59,19 @@ class Params(NamedTuple):
 
 
 class Gains(NamedTuple):
-    """Controller and observer gains (Table 4). `l = (l2, l4, l6)`, `Ld` the diagonal of L_d."""
+    """Controller and observer gains (Table 4). `l = (l2, l4, l6)`, `Ld` the diagonal of L_d.
+
+    `lead` is not in the paper: the ratio L of the actuator lead (`controller.lead`,
+    docs/lead.md), which makes motors with the model's lag pole p̂ act L times faster. 1, the
+    default, is the paper's law exactly.
+    """
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
     l: jnp.ndarray  # noqa: E741  (3,) discontinuous-term gains l2, l4, l6
     Ld: jnp.ndarray  # (6,) DOB gains, diagonal of L_d [1/s]
     a: jnp.ndarray  # (6, 2) command filters H1..H6: rows (a_i0, a_i1)
     eps: float  # width of sat / tanh [same units as the error it acts on]
+    lead: float = 1.0  # actuator lead ratio L [-]; 1: none (the paper)
 
 
 def paper_gains() -> Gains:
@@ -212,7 +218,7 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
     return arr
 
 
-GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": ()}
+GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": ()}
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:

@@ -4,11 +4,11 @@
                                       [--only NAME,...] [--chain F1,F2,...] [--scenario3]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
-`--factor`: each k_i, l_i, L_d,i, ε, and the natural frequency ω_n of each command filter H1…H6
-(a = (ω_n², 2ζω_n) scaled by (f², f): same damping), plus the three filters of the horizontal
-chain H2–H4 together. Every variant flies the same `--seeds` flights of scenario 1 (the sweep's
-draws of the default spec, `--horizon` s, sat law) and of scenario 2 (rotor lag 10–40 rad/s),
-through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the paper's gains on
+`--factor`: each k_i, l_i, L_d,i, ε, the actuator lead ratio (docs/lead.md), and the natural
+frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by (f², f): same damping),
+plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
+`--seeds` flights of scenario 1 (the sweep's draws of the default spec, `--horizon` s, sat law)
+and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the paper's gains on
 the same flights: scenario 1's late RMS position error (mean, p99, horizontal part), the largest
 chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out` (markdown).
 
@@ -42,8 +42,8 @@ SETTLE = 10.0  # late window [s], as the sweep's
 def scaled(g: Gains, field: str, index, f: float) -> Gains:
     """`g` with `field`[index] scaled by f; for the filters ("a", rows) each row's ω_n (a → (f² a₀,
     f a₁): same damping)."""
-    if field == "eps":
-        return g._replace(eps=g.eps * f)
+    if field in ("eps", "lead"):
+        return g._replace(**{field: getattr(g, field) * f})
     v = np.array(getattr(g, field), dtype=float)
     v[index] *= (f * f, f) if field == "a" else f
     return g._replace(**{field: v})
@@ -53,7 +53,8 @@ def variants(g: Gains, f: float) -> dict:
     """{name: gains}: the paper's (None: taken per scenario), `g`, and each one-gain change."""
     which = ([(f"k{i + 1}", "k", i) for i in range(6)]
              + [(f"l{2 * i + 2}", "l", i) for i in range(3)]  # l2, l4, l6 of eqs 49, 65, 80
-             + [(f"Ld{i + 1}", "Ld", i) for i in range(6)] + [("eps", "eps", None)]
+             + [(f"Ld{i + 1}", "Ld", i) for i in range(6)]
+             + [("eps", "eps", None), ("lead", "lead", None)]
              + [(f"H{i + 1} w_n", "a", slice(i, i + 1)) for i in range(6)]
              + [("H2-H4 w_n", "a", slice(1, 4))])
     return {"paper": None, "as given": g} | {f"{n} x{f:g}": scaled(g, field, idx, f)

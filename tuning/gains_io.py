@@ -6,6 +6,7 @@ File layout:
     Ld: [6 floats]     # DOB gains (diagonal of L_d) [1/s]
     a: [[a_i0, a_i1] x 6]   # command filters H1..H6
     eps: float         # sat / tanh width
+    lead: float        # actuator lead ratio (docs/lead.md); optional, default 1: the paper's law
     provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
 Floats are written with `repr`, so a round trip is exact.
 """
@@ -67,6 +68,8 @@ def load_gains(path) -> Gains:
         raise GainsError(f"{path}: unknown key {unknown[0]!r} (allowed: {', '.join(KEYS)})")
     fields = {}
     for name, shape in GAIN_SHAPES.items():
+        if name not in doc and name in Gains._field_defaults:
+            continue
         if name not in doc:
             raise GainsError(f"{path}: missing key {name!r}")
         try:

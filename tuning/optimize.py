@@ -1,7 +1,8 @@
 """Robust gradient tuning of the controller gains: `python -m tuning.optimize --help`.
 
-Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, and with
-`--tune-filters` log a (6, 2): positive by construction. The loss (`tuning.cost.loss`) spans every
+Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, with
+`--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md):
+positive by construction. The loss (`tuning.cost.loss`) spans every
 `--scenario`; each scenario's training flights draw their plant from the uncertainty spec
 (plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
 smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
@@ -38,9 +39,9 @@ REJECT = 0.1  # a step from a point whose loss is > 10 % above the best seen is 
 
 
 # ----------------------------------------------------------------------------- parametrisation
-def to_theta(gains: Gains, tune_filters: bool) -> dict:
+def to_theta(gains: Gains, tune_filters: bool, tune_lead: bool = False) -> dict:
     """Gains → unconstrained decision variables (logs of the positive gains)."""
-    names = TUNED + (("a",) if tune_filters else ())
+    names = TUNED + (("a",) if tune_filters else ()) + (("lead",) if tune_lead else ())
     return {n: jnp.log(jnp.asarray(getattr(gains, n), dtype=float)) for n in names}
 
 
@@ -109,7 +110,7 @@ def _fmt(v):
 
 def gains_table(paper: Gains, tuned: Gains) -> str:
     rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n)))
-            for n in ("k", "l", "Ld", "eps", "a")]
+            for n in ("k", "l", "Ld", "eps", "a", "lead")]
     w0, w1 = (max(len(r[i]) for r in rows) for i in (0, 1))
     return "\n".join([f"{'gains':{w0}}  {'paper':{w1}}  tuned"]
                      + [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows])
@@ -178,6 +179,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--w-saturation", type=float, default=cc.w_saturation,
                    help="saturation penalty weight")
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
+    p.add_argument("--tune-lead", action="store_true",
+                   help="also tune the actuator lead ratio (docs/lead.md; 1: the paper's law)")
     p.add_argument("--law", default="tanh", choices=("tanh", "sat"),
                    help="law flown while tuning: tanh(z/eps) (smooth) or sat(z/eps), the one the "
                         "gate judges (docs/tuning.md)")
@@ -277,7 +280,8 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
-            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "law", "mode")
+            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
+            "law", "mode")
 
 
 def run_id(args) -> dict:
@@ -331,7 +335,7 @@ def tune(args, cfgs, cc, problems, base):
     """The safeguarded descent; returns (best θ, history, wall time [s])."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
-    theta = to_theta(base, args.tune_filters)
+    theta = to_theta(base, args.tune_filters, args.tune_lead)
     method = make_method(args, cfgs, cc, base, problems)
     tree = (theta, method.init(theta), theta)  # decision variables, optimizer state, best point
     meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
