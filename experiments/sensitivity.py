@@ -2,6 +2,7 @@
 
     python -m experiments.sensitivity [--gains FILE] [--factor 1.5] [--seeds 16] [--horizon 50]
                                       [--only NAME,...] [--chain F1,F2,...] [--scenario3]
+                                      [--lead L]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
 `--factor`: each k_i, l_i, L_d,i, ε, the actuator lead ratio (docs/lead.md), and the natural
@@ -15,8 +16,9 @@ chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out
 `--only k5,Ld5` keeps the one-at-a-time variants of those gains (names as in the table).
 `--chain F1,F2,…` flies, instead of the one-at-a-time variants, the H2–H4 chain scaled by each
 factor: a line through the gains along the direction that buys scenario 1 the most. `--scenario3`
-also flies scenario 3 (field conditions) and adds its divergences and late RMS error: what the
-direction costs where the motors are limited and the sensors noisy.
+also flies scenario 3 (field conditions) and adds its divergences, late RMS error and chattering:
+what the direction costs where the motors are limited and the sensors noisy. `--lead L` first sets
+the actuator lead of `--gains` to L (docs/lead.md): every variant then flies behind that lead.
 
 A local map, not an optimizer: it shows where the loop's bandwidth is bounded (a variant that
 diverges or chatters marks a cliff) and which way a tuner has room to go.
@@ -82,7 +84,8 @@ def _healthy(m: dict, col: str) -> np.ndarray:
 
 def row(name: str, s1: dict, s2: dict, s3: dict | None = None) -> dict:
     """Ratios to the paper's gains (the "paper" entry) on the same flights; with `s3`, its
-    divergences and its late RMS error on the flights neither gain set lost."""
+    divergences, and its late RMS error and largest chattering ratio on the flights neither gain
+    set lost."""
     def rel(m, col, q):
         x = _healthy(m[name], col)
         return q(x) / q(_healthy(m["paper"], col)) if x.size else float("nan")
@@ -96,21 +99,29 @@ def row(name: str, s1: dict, s2: dict, s3: dict | None = None) -> dict:
     if s3 is None:
         return out
     both = ~(np.asarray(s3[name]["diverged"], bool) | np.asarray(s3["paper"]["diverged"], bool))
-    rms = [np.asarray(s3[k]["rms_pos_m"])[both] for k in (name, "paper")]
-    return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])),
-                      s3_rms=rms[0].mean() / rms[1].mean() if both.any() else float("nan"))
+    def paired(col):
+        x, ref = (np.asarray(s3[k][col])[both].mean() for k in (name, "paper"))
+        return x / ref
+
+    if not both.any():
+        return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])), s3_rms=float("nan"),
+                          s3_chatter=float("nan"))
+    return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])), s3_rms=paired("rms_pos_m"),
+                      s3_chatter=max(paired(c) for c in CHATTER_COLS))
 
 
 def table(rows: dict, s3_paper: int | None = None) -> str:
-    """Markdown; with `s3_paper` (the paper gains' scenario-3 divergences) two scenario-3 columns."""
+    """Markdown; with `s3_paper` (the paper gains' scenario-3 divergences) three scenario-3
+    columns."""
     s3 = s3_paper is not None
     head = ("| variant | late RMS mean | late RMS p99 | horizontal RMS | chatter s1 | chatter s2 "
-            "| diverged s1 + s2 |" + (f" s3 diverged (paper {s3_paper}) | s3 late RMS mean |"
-                                      if s3 else ""))
+            "| diverged s1 + s2 |" + (f" s3 diverged (paper {s3_paper}) | s3 late RMS mean | "
+                                      "s3 chatter |" if s3 else ""))
     out = [head, "|---" * (head.count("|") - 1) + "|"]
     out += [f"| {k} | {r['rms_mean']:.3f} | {r['rms_p99']:.3f} | {r['rms_xy']:.3f} | "
             f"{r['chatter_s1']:.2f} | {r['chatter_s2']:.2f} | {r['diverged']} |"
-            + (f" {r['s3_diverged']} | {r['s3_rms']:.3f} |" if s3 else "")
+            + (f" {r['s3_diverged']} | {r['s3_rms']:.3f} | {r['s3_chatter']:.2f} |"
+               if s3 else "")
             for k, r in rows.items()]
     return "\n".join(out)
 
@@ -136,12 +147,17 @@ def main(argv=None) -> int:
     ap.add_argument("--chain", type=_factors, default=None, metavar="F1,F2,...",
                     help="fly the H2-H4 chain scaled by each factor instead of one-at-a-time")
     ap.add_argument("--scenario3", action="store_true", help="also fly scenario 3")
+    ap.add_argument("--lead", type=float, default=None,
+                    help="set the actuator lead ratio of --gains (docs/lead.md) before the "
+                         "variants are made; the paper's gains keep theirs (1)")
     ap.add_argument("--out", default="results/sensitivity.md", help="markdown table")
     args = ap.parse_args(argv)
-    factors = [args.factor] + (args.chain or [])
+    factors = [args.factor] + (args.chain or []) + ([] if args.lead is None else [args.lead])
     if not all(f > 0 and np.isfinite(f) for f in factors) or args.seeds < 1:
-        raise ValueError("--factor and --chain must be positive and finite, --seeds at least 1")
+        raise ValueError("--factor, --chain and --lead must be positive and finite, --seeds at "
+                         "least 1")
     gains = resolve_gains(args.gains, paper_gains())
+    gains = gains if args.lead is None else gains._replace(lead=args.lead)
     sets = chain(gains, args.chain) if args.chain else variants(gains, args.factor)
     if args.only:
         if args.chain:

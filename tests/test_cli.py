@@ -68,7 +68,8 @@ CASES = [
     ("tuning.optimize", "--airframe missing.yaml", "missing.yaml"),
     ("tuning.optimize", "--out .", "is a folder"),
     ("tuning.optimize", "--resume --out t.yaml", "--resume: no checkpoint"),
-    # experiments: the paper's scenarios and the gradient-vs-CMA-ES study
+    # experiments: the paper's scenarios, the sensitivity map and the gradient-vs-CMA-ES study
+    ("experiments.sensitivity", "--lead 0", "--lead must be positive"),
     ("experiments.scenario1", "--horizon 0 --out out", "--horizon"),
     ("experiments.scenario1", "--horizon nan --out out", "--horizon"),
     ("experiments.scenario1", "--seed -2 --out out", "--seed"),
