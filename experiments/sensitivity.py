@@ -9,9 +9,10 @@ Around `--gains` (default the headline tuned gains), each variant multiplies one
 frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by (f², f): same damping),
 plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
 `--seeds` flights of scenario 1 (the sweep's draws of the default spec, `--horizon` s, sat law)
-and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`). Printed, as ratios to the paper's gains on
-the same flights: scenario 1's late RMS position error (mean, p99, horizontal part), the largest
-chattering ratio of U2…U4 in each scenario, and the divergences. Writes `--out` (markdown).
+and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`).
+Printed, as ratios to the paper's gains on the same flights: scenario 1's late RMS position error
+(mean, p99, horizontal part), the largest chattering ratio of U2…U4 in each scenario, and the
+divergences. Writes `--out` (markdown).
 
 `--only k5,Ld5` keeps the one-at-a-time variants of those gains (names as in the table).
 `--chain F1,F2,…` flies, instead of the one-at-a-time variants, the H2–H4 chain scaled by each
@@ -99,15 +100,15 @@ def row(name: str, s1: dict, s2: dict, s3: dict | None = None) -> dict:
     if s3 is None:
         return out
     both = ~(np.asarray(s3[name]["diverged"], bool) | np.asarray(s3["paper"]["diverged"], bool))
-    def paired(col):
+    out["s3_diverged"] = int(np.sum(s3[name]["diverged"]))
+    if not both.any():
+        return out | dict(s3_rms=float("nan"), s3_chatter=float("nan"))
+
+    def paired(col):  # mean over the flights neither lost, as a ratio to the paper's
         x, ref = (np.asarray(s3[k][col])[both].mean() for k in (name, "paper"))
         return x / ref
 
-    if not both.any():
-        return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])), s3_rms=float("nan"),
-                          s3_chatter=float("nan"))
-    return out | dict(s3_diverged=int(np.sum(s3[name]["diverged"])), s3_rms=paired("rms_pos_m"),
-                      s3_chatter=max(paired(c) for c in CHATTER_COLS))
+    return out | dict(s3_rms=paired("rms_pos_m"), s3_chatter=max(map(paired, CHATTER_COLS)))
 
 
 def table(rows: dict, s3_paper: int | None = None) -> str:

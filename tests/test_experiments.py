@@ -332,6 +332,22 @@ def test_divergence_causes_refuses_a_sweep_without_motor_limits(tmp_path):
     assert not (tmp_path / "out.md").exists()
 
 
+def test_sensitivity_scenario3_columns_pair_the_flights_neither_gain_set_lost():
+    """By hand: the paper's gains lose flight 2, the variant flight 1, so scenario 3's late RMS
+    and chattering ratios are taken on flight 0 alone (2/1 and 3/1); its divergences are 1."""
+    from experiments import sensitivity
+    from tuning.flight_metrics import CHATTER_COLS
+
+    def metrics(rms, chatter, diverged):
+        return {"rms_pos_m": np.array(rms), "rms_xy_m": np.array(rms),
+                "diverged": np.array(diverged, bool)} | {c: np.array(chatter) for c in CHATTER_COLS}
+
+    m = {"paper": metrics([1.0, 2.0, 3.0], [1.0, 1.0, 1.0], [0, 0, 1]),
+         "v": metrics([2.0, 2.0, 9.0], [3.0, 1.0, 1.0], [0, 1, 0])}
+    r = sensitivity.row("v", m, m, m)
+    assert (r["s3_diverged"], r["s3_rms"], r["s3_chatter"]) == (1, 2.0, 3.0)
+
+
 def test_sensitivity_chain_scales_the_h2_h4_filters_together_by_each_factor():
     from experiments import sensitivity
 
