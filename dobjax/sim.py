@@ -73,9 +73,8 @@ class Trajectory(NamedTuple):
 def initial_state(cfg: Config, params: Params, gains: Gains, model: Params) -> State:
     """Hover at z0, filters and compensators at rest, d̂(0) = 0, lag at the first command."""
     X0 = jnp.zeros(12).at[8].set(params.z0)
-    ctrl = controller.initial_state(X0, gains, model, cfg)
-    U0, _, _ = controller.control(X0, ctrl, gains, model, cfg)
-    return State(X0, ctrl, motors(U0, cfg, params), jnp.zeros(wind.N_DRYDEN))
+    ctrl = controller.initial_state(X0, gains, model, cfg)  # û = U(0), the lead at rest
+    return State(X0, ctrl, motors(ctrl.u, cfg, params), jnp.zeros(wind.N_DRYDEN))
 
 
 def motors(U, cfg: Config, params: Params):
