@@ -20,7 +20,7 @@ import jax.numpy as jnp
 from dobjax import model, observer
 from dobjax.filters import Filter, at_rest, filter_rate
 from dobjax.params import Config, Gains, Params
-from dobjax.vec import mm, mtv, mv, stack
+from dobjax.vec import mm, mtv, mv, stack, unstack
 
 
 class CtrlState(NamedTuple):
@@ -41,8 +41,9 @@ def discontinuity(kind: str, eps):
 
 def solve2(A, b):
     """A⁻¹ b for a 2×2 matrix, by Cramer's rule."""
-    det = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
-    return stack([A[1, 1] * b[0] - A[0, 1] * b[1], A[0, 0] * b[1] - A[1, 0] * b[0]]) / det
+    (a11, a12), (a21, a22) = (unstack(row) for row in unstack(A))
+    b1, b2 = unstack(b)
+    return stack([a22 * b1 - a12 * b2, a11 * b2 - a21 * b1]) / (a11 * a22 - a12 * a21)
 
 
 def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
@@ -81,17 +82,16 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
 def law(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """The paper's control law, eqs (32–80). Returns (U_d (4,), command-filter rates,
     compensator rates (7, 2), d̂ (6,))."""
-    k1, k2, k3, k4, k5, k6 = (gains.k[i] for i in range(6))
+    k1, k2, k3, k4, k5, k6 = unstack(jnp.asarray(gains.k))
     baseline = cfg.controller == "baseline"
     sgn = discontinuity(cfg.disc, gains.eps)
-    l2, l4, l6 = (0.0, 0.0, 0.0) if baseline else (gains.l[0], gains.l[1], gains.l[2])
+    l2, l4, l6 = (0.0, 0.0, 0.0) if baseline else unstack(jnp.asarray(gains.l))
     t = model.terms(X, params)
-    h = model.h_diag(params)
     dhat = observer.estimate(cs.z, X, gains.Ld, params)
-    y, dy = cs.H.y, cs.H.dy
-    w11, w12, w13, w21, w22, w31, w51 = (cs.w[i] for i in range(7))
-    x1, x2, x3, x4, x5, x6 = (X[i] for i in (model.X1, model.X2, model.X3, model.X4, model.X5,
-                                             model.X6))
+    hd2, hd4, hd6 = unstack((model.h_diag(params) * dhat).reshape(3, 2))  # h2 d̂, h4 d̂, h6 d̂
+    y, dy = unstack(cs.H.y), unstack(cs.H.dy)
+    w11, w12, w13, w21, w22, w31, w51 = unstack(cs.w)
+    x1, x2, x3, x4, x5, x6 = unstack(X.reshape(6, 2))
     if baseline:
         x1d, dx1d, x5d, dx5d = params.x1d, 0.0, params.x5d, 0.0
     else:
@@ -102,17 +102,18 @@ def law(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     v5 = (dx5d - t["f5"] + k5 * z51) / t["g5"]  # (71)
     z61 = y[5] - x6  # (73)
     z52 = z51 - w51
-    u2 = (dy[5] + t["g5"] * z52 - t["f6"] - h[4:6] * dhat[4:6] + k6 * z61
+    u2 = (dy[5] + t["g5"] * z52 - t["f6"] - hd6 + k6 * z61
           + l6 * sgn(z61)) / t["g6"]  # (78)
     dw51 = -k5 * w51 + t["g5"] * (v5 - y[5])
-    g2 = u2[0] * t["g2u"]  # the commanded thrust, as the model of eq (39) is written
+    U1, U4 = unstack(u2)
+    g2 = U1 * t["g2u"]  # the commanded thrust, as the model of eq (39) is written
 
     # Horizontal position, eqs (33–63).
     z11 = x1d - x1  # (33)
     v1 = dx1d + k1 * z11  # (37)
     z21 = y[1] - x2  # (40)
     z12 = z11 - w11
-    v2 = solve2(g2, dy[1] + z12 + k2 * z21 + l2 * sgn(z21) - h[0:2] * dhat[0:2])  # (45)
+    v2 = solve2(g2, dy[1] + z12 + k2 * z21 + l2 * sgn(z21) - hd2)  # (45)
     dw11 = -k1 * w11 + v1 - y[1]
     z31 = y[2] - t["w"]  # (51)
     z22 = z21 - w21
@@ -123,14 +124,15 @@ def law(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     z41 = y[3] - x4  # (58)
     z32 = z31 - w31
     z23 = z22 - w22
-    u1 = (dy[3] + mtv(A, z32) - t["f4"] - h[2:4] * dhat[2:4] + k4 * z41
+    u1 = (dy[3] + mtv(A, z32) - t["f4"] - hd4 + k4 * z41
           + l4 * sgn(z41)) / t["g4"]  # (63)
     dw13 = -k1 * w13 + w22
     dw22 = -k2 * w22 + mv(g2, w31) - w13 - l2 * sgn(z22) + l2 * sgn(z23)
     dw31 = -k3 * w31 + mv(A, v3 - y[3]) - mtv(g2, w22)
 
-    U_d = stack([u2[0], u1[0], u1[1], u2[1]])
-    filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(y.dtype)
+    U2, U3 = unstack(u1)
+    U_d = stack([U1, U2, U3, U4])
+    filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(cs.H.y.dtype)
     dH = filter_rate(cs.H, filter_in, gains.a)
     dw = stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
     return U_d, dH, dw, dhat

@@ -13,7 +13,7 @@ import jax
 import jax.numpy as jnp
 
 from dobjax.params import Params
-from dobjax.vec import array, mv, stack
+from dobjax.vec import array, mv, stack, unstack
 
 
 def mixer(params: Params):
@@ -29,9 +29,10 @@ def mixer(params: Params):
 
 def unmix(U, params: Params):
     """Mix⁻¹ U: the rotor thrusts T (4,) [N] that give the wrench U (4,), in closed form."""
-    total = U[0] / 4
-    roll, pitch = U[1] / (2 * params.la), U[2] / (2 * params.la)
-    yaw = U[3] * params.b / (4 * params.kd)
+    u1, u2, u3, u4 = unstack(U)
+    total = u1 / 4
+    roll, pitch = u2 / (2 * params.la), u3 / (2 * params.la)
+    yaw = u4 * params.b / (4 * params.kd)
     return stack([total - pitch - yaw, total - roll + yaw, total + pitch - yaw,
                   total + roll + yaw])
 

@@ -10,6 +10,8 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 
+from dobjax.vec import unstack
+
 
 class Filter(NamedTuple):
     y: jnp.ndarray  # (2,) filtered signal
@@ -18,7 +20,8 @@ class Filter(NamedTuple):
 
 def filter_rate(s: Filter, u, a) -> Filter:
     """ÿ = a0 (u − y) − a1 ẏ for input u (..., 2), a (..., 2) = (a0, a1): one filter or a stack."""
-    return Filter(s.dy, a[..., 0:1] * (u - s.y) - a[..., 1:2] * s.dy)
+    a0, a1 = unstack(a, -1)
+    return Filter(s.dy, a0[..., None] * (u - s.y) - a1[..., None] * s.dy)
 
 
 def at_rest(y0) -> Filter:

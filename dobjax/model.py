@@ -10,10 +10,9 @@ import jax.numpy as jnp
 import numpy as np
 
 from dobjax.params import Params
-from dobjax.vec import array, mv, place, stack
+from dobjax.vec import array, mv, place, stack, unstack
 
 # Index sets of the paper ordering.
-X1, X2, X3, X4, X5, X6 = (slice(i, i + 2) for i in range(0, 12, 2))
 POS = np.array([0, 1, 8])  # x, y, z
 VEL = np.array([2, 3, 10])  # ẋ, ẏ, ż
 ANG = np.array([4, 5, 9])  # φ, θ, ψ
@@ -38,10 +37,10 @@ def plant(X, U, force, params: Params):
     X (12,) paper ordering; U (4,) the inputs acting on the body [U1 N, U2..U4 N m];
     force (3,) external inertial force (drag, eq 15) [N]. Returns Ẋ (12,).
     """
-    phi, theta, psi = X[4], X[5], X[9]
-    p, q, r = X[6], X[7], X[11]
+    _, _, _, _, phi, theta, p, q, _, psi, _, r = unstack(X)
+    u1, u2, u3, u4 = unstack(U)
     R = rotation(phi, theta, psi)
-    acc = (U[0] * R[:, 2] + force) / params.m - stack([0.0, 0.0, params.g])  # eqs 4–5
+    acc = (u1 * R[:, 2] + force) / params.m - stack([0.0, 0.0, params.g])  # eqs 4–5
     tt, cf, sf, ct = jnp.tan(theta), jnp.cos(phi), jnp.sin(phi), jnp.cos(theta)
     euler_rates = stack([  # eq 7
         p + sf * tt * q + cf * tt * r,
@@ -50,8 +49,9 @@ def plant(X, U, force, params: Params):
     ])
     omega = stack([p, q, r])
     Iw = params.I * omega
-    gyro = stack([q * Iw[2] - r * Iw[1], r * Iw[0] - p * Iw[2], p * Iw[1] - q * Iw[0]])  # ω × Iω
-    domega = (-gyro + U[1:]) / params.I  # eqs 8–10
+    Ip, Iq, Ir = unstack(Iw)
+    gyro = stack([q * Ir - r * Iq, r * Ip - p * Ir, p * Iq - q * Ip])  # ω × Iω
+    domega = (-gyro + stack([u2, u3, u4])) / params.I  # eqs 8–10
     rows = np.concatenate([POS, VEL, ANG, RATE])
     return place(jnp.concatenate([X[VEL], acc, euler_rates, domega]), rows, 12)
 
@@ -62,9 +62,8 @@ def terms(X, params: Params):
 
     g2 = U1 · `g2u`, since g2 is the only block that depends on an input.
     """
-    phi, theta, psi = X[4], X[5], X[9]
-    p, q, r = X[6], X[7], X[11]
-    m, (Ix, Iy, Iz) = params.m, (params.I[0], params.I[1], params.I[2])
+    _, _, _, _, phi, theta, p, q, _, psi, _, r = unstack(X)
+    m, (Ix, Iy, Iz) = params.m, unstack(jnp.asarray(params.I))
     sf, cf, st, ct, tt = jnp.sin(phi), jnp.cos(phi), jnp.sin(theta), jnp.cos(theta), jnp.tan(theta)
     sp, cp = jnp.sin(psi), jnp.cos(psi)
     return dict(
@@ -92,14 +91,15 @@ def h_diag(params: Params):
 def f(X, U, params: Params):
     """The controller's model f(x, u) of eq (24–25); U = [U1, U2, U3, U4]."""
     t = terms(X, params)
-    x2, x4, x6 = X[2:4], X[6:8], X[10:12]
+    _, x2, _, x4, _, x6 = unstack(X.reshape(6, 2))
+    u1, u2, u3, u4 = unstack(U)
     return jnp.concatenate([
         x2,
-        U[0] * mv(t["g2u"], t["w"]),
+        u1 * mv(t["g2u"], t["w"]),
         t["f3"] + mv(t["g3"], x4),
-        t["f4"] + t["g4"] * U[1:3],
+        t["f4"] + t["g4"] * stack([u2, u3]),
         t["f5"] + t["g5"] * x6,
-        t["f6"] + t["g6"] * stack([U[0], U[3]]),
+        t["f6"] + t["g6"] * stack([u1, u4]),
     ])
 
 

@@ -6,10 +6,14 @@ README, Speed):
   after the stacked one, where every other op keeps it first. The two layouts meet in transposes
   and copies, and XLA computes some fusions twice, once per layout. `stack` concatenates
   instead, so the batch axis stays first everywhere.
-- `.at[rows].set` is a scatter of its own; `place` builds the vector from slices and zero
-  blocks, which fuse with their neighbours. Reading rows stays a gather (`X[rows]`): its reverse
-  is one scatter-add, where slices would each transpose to a zero-padded array (value_and_grad
-  ran 1.2× slower with them).
+- `.at[rows].set` is a scatter of its own; `place` builds the vector from the pieces of one
+  split and zero blocks, which fuse with their neighbours. Reading rows stays a gather
+  (`X[rows]`): its reverse is one scatter-add, where slices would each transpose to a
+  zero-padded array (value_and_grad ran 1.2× slower with them).
+- Reading entries one at a time (`x[0]`, `x[1]`, `A[:, j]`) is a slice each, and in reverse mode
+  each slice's adjoint is a zero-padded copy of x: a kernel of its own, 136 of the 255 kernels of
+  a reverse RK4 stage. `unstack` reads them all with one `lax.split`, whose adjoint is one
+  concatenation (the stage fell to 188 kernels and value_and_grad ran 1.2–1.7× faster).
 - `A @ x` on a 2 × 2 matrix per flight is a library call at every evaluation; `mv`, `mtv` and
   `mm` are elementwise.
 """
@@ -19,11 +23,18 @@ from __future__ import annotations
 import itertools
 
 import jax.numpy as jnp
+from jax import lax
 
 
 def stack(xs):
     """jnp.stack(xs) along a new first axis, as a concatenation (the batch axis stays first)."""
     return jnp.concatenate([jnp.expand_dims(jnp.asarray(x), 0) for x in xs])
+
+
+def unstack(x, axis: int = 0):
+    """The entries of x along `axis` as a tuple (`tuple(x)` for axis 0), by one `lax.split`: in
+    reverse mode their cotangents are put back together by one concatenation."""
+    return tuple(jnp.squeeze(p, axis) for p in lax.split(x, (1,) * x.shape[axis], axis=axis))
 
 
 def array(rows):
@@ -35,25 +46,28 @@ def place(values, rows, n: int):
     """The vector (n,) with `values` at `rows` and zeros elsewhere, without a scatter: runs of
     consecutive entries of `values` and blocks of zeros, concatenated."""
     where = {int(r): i for i, r in enumerate(rows)}
-    parts = []
+    runs = []  # (first entry of values or None for zeros, length), in the order of the output
     for shift, run in itertools.groupby(range(n), lambda i: where[i] - i if i in where else None):
         run = list(run)
-        parts.append(jnp.zeros(len(run), values.dtype) if shift is None
-                     else values[run[0] + shift:run[-1] + shift + 1])
-    return jnp.concatenate(parts)
+        runs.append((None if shift is None else run[0] + shift, len(run)))
+    starts = sorted((start, size) for start, size in runs if start is not None)
+    pieces = dict(zip((start for start, _ in starts),
+                      lax.split(values, [size for _, size in starts]), strict=True))
+    return jnp.concatenate([jnp.zeros(size, values.dtype) if start is None else pieces[start]
+                            for start, size in runs])
 
 
 def mv(A, x):
     """A x for a small matrix A (n, m) and x (m,): the sum of x's scaled columns."""
-    return sum(A[:, j] * x[j] for j in range(A.shape[1]))
+    return sum(c * xj for c, xj in zip(unstack(A, 1), unstack(x), strict=True))
 
 
 def mtv(A, x):
     """Aᵀ x for a small matrix A (m, n) and x (m,): the sum of A's scaled rows (no transpose)."""
-    return sum(A[i] * x[i] for i in range(A.shape[0]))
+    return sum(r * xi for r, xi in zip(unstack(A), unstack(x), strict=True))
 
 
 def mm(A, B):
     """A B for small matrices A (n, m), B (m, p): the sum of outer products of A's columns and
     B's rows."""
-    return sum(A[:, j, None] * B[j][None, :] for j in range(A.shape[1]))
+    return sum(c[:, None] * r[None, :] for c, r in zip(unstack(A, 1), unstack(B), strict=True))

@@ -12,7 +12,7 @@ import jax.numpy as jnp
 
 from dobjax.model import rotation
 from dobjax.params import Params
-from dobjax.vec import mv, stack
+from dobjax.vec import mv, stack, unstack
 
 N_DRYDEN = 5  # filter states: x first order (1), y and z second order (2 + 2)
 SQRT3 = 3.0**0.5
@@ -64,19 +64,16 @@ def dryden_rates(xi, n, z, V, dt_noise, params: Params):
     T = L / V
     K = sigma * jnp.sqrt(T / jnp.pi) * stack([2.0**0.5, 1.0, 1.0])
     w = n * jnp.sqrt(jnp.pi / dt_noise)  # white noise of PSD π (two-sided)
-    ux = xi[0]
-    dux = (K[0] * w[0] - ux) / T[0]
+    ux, xy, dxy, xz, dxz = unstack(xi)
+    (Kx, Ky, Kz), (Tx, Ty, Tz), (wx, wy, wz) = unstack(K), unstack(T), unstack(w)
+    dux = (Kx * wx - ux) / Tx
 
     def second(y, dy, Ti, wi):
         return dy, (wi - 2.0 * Ti * dy - y) / Ti**2
 
-    dy1, dy2 = second(xi[1], xi[2], T[1], w[1])
-    dz1, dz2 = second(xi[3], xi[4], T[2], w[2])
-    out = stack([
-        ux,
-        K[1] * (xi[1] + SQRT3 * T[1] * xi[2]),
-        K[2] * (xi[3] + SQRT3 * T[2] * xi[4]),
-    ])
+    dy1, dy2 = second(xy, dxy, Ty, wy)
+    dz1, dz2 = second(xz, dxz, Tz, wz)
+    out = stack([ux, Ky * (xy + SQRT3 * Ty * dxy), Kz * (xz + SQRT3 * Tz * dxz)])
     return stack([dux, dy1, dy2, dz1, dz2]), out
 
 

@@ -46,3 +46,25 @@ def test_products_match_matmul_values_and_gradients():
     np.testing.assert_allclose(jax.grad(f)(A), jax.grad(g)(A), rtol=1e-12)
     batched = jax.vmap(vec.mv)(jnp.stack([A, 2 * A]), jnp.stack([x, x]))
     np.testing.assert_allclose(batched, np.stack([A @ x, 2 * A @ x]), rtol=1e-14)
+
+
+@pytest.mark.parametrize("axis", [0, 1, -1])
+def test_unstack_matches_indexing_and_its_adjoint_is_one_concatenation(axis):
+    A = jnp.asarray(RNG.normal(size=(3, 4)))
+    parts = vec.unstack(A, axis)
+    assert len(parts) == A.shape[axis]
+    for i, p in enumerate(parts):
+        assert np.array_equal(p, np.take(np.asarray(A), i, axis=axis))
+    w = [RNG.normal(size=p.shape) for p in parts]
+
+    def f(A_):
+        return sum(jnp.sum(jnp.sin(p) * wi) for p, wi in zip(vec.unstack(A_, axis), w))
+
+    def by_index(A_):
+        return sum(jnp.sum(jnp.sin(jnp.take(A_, i, axis=axis)) * wi) for i, wi in enumerate(w))
+
+    np.testing.assert_allclose(jax.grad(f)(A), jax.grad(by_index)(A), rtol=1e-14)
+    eqns = [e.primitive.name for e in jax.make_jaxpr(jax.grad(f))(A).jaxpr.eqns]
+    assert "pad" not in eqns and eqns.count("concatenate") == 1
+    batched = jax.vmap(lambda a: vec.unstack(a, axis))(jnp.stack([A, 2 * A]))
+    assert all(np.array_equal(b[1], 2 * p) for b, p in zip(batched, parts))
