@@ -1,7 +1,8 @@
 """Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
-        [--no-checkpoint] [--per-block 16 64 256 1024] [--out results/benchmarks/gradients.txt]
+        [--no-checkpoint] [--per-block 16 64 256 1024] [--kernels 32]
+        [--out results/benchmarks/gradients.txt]
 
 The loss (`loss`) is the mean over seeds of one flight's mean squared position error (x, y, z against the
 set-point), reduced on the fly by `dobjax.fold`: scenario 1, `tanh`, float32, differentiated with
@@ -21,13 +22,18 @@ temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
 vmapped over B flights, 30 blocks, one device): the forward block against `jax.vjp` of it (primal,
 linearise, transpose: what the reverse pass runs per block), with each stage's intermediates stored
 (`rk4(remat=False)`) and recomputed (`remat=True`). Where that ratio falls as B grows, the reverse
-pass pays per kernel launched, not per flop.
+pass pays per kernel launched, not per flop. `--kernels B` counts the kernels XLA:CPU launches in
+each loop body of that block's forward program and of its vjp (stages recomputed) at batch B, by
+the op at each fusion's root (`kernel_census` of the optimised HLO): where the reverse pass's
+kernels come from.
 """
 
 from __future__ import annotations
 
 import argparse
+import collections
 import dataclasses
+import re
 import tempfile
 import time
 
@@ -106,10 +112,11 @@ def best_time(exe, *args, repeat: int) -> float:
     return best
 
 
-def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, float]:
-    """Seconds per logged block (`log_every` RK4 steps as a scan, as in `fold`) over `batch`
-    flights: forward, vjp with each stage's intermediates stored, vjp with them recomputed
-    (`rk4(remat=True)`); best of `repeat` scans of `blocks` blocks."""
+def block_programs(batch: int, blocks: int):
+    """One logged block of scenario 1's closed loop (`log_every` RK4 steps as a scan, as in
+    `fold`) over `batch` flights, scanned `blocks` times: the forward program, and `jax.vjp` of
+    each block with each stage's intermediates stored (`rk4(remat=False)`) and recomputed
+    (`remat=True`); with the gains and the start states to call them with."""
     from dobjax import scenarios, sim
 
     cfg, params, gains = scenarios.scenario1(horizon=1.0, disc="tanh")
@@ -139,12 +146,47 @@ def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, flo
             return (jax.tree.map(lambda a: 1e-3 * a, dx), jax.tree.map(jnp.add, acc, dg)), None
         return jax.lax.scan(body, (s, jax.tree.map(jnp.zeros_like, g)), None, length=blocks)[0]
 
+    programs = (forward, lambda g, s: reverse(g, s, False), lambda g, s: reverse(g, s, True))
+    return [jax.jit(fn).lower(gains, s0) for fn in programs], (gains, s0)
+
+
+def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, float]:
+    """Seconds per logged block over `batch` flights: forward, vjp with each stage's
+    intermediates stored, vjp with them recomputed; best of `repeat` scans of `blocks` blocks."""
+    lowered, args = block_programs(batch, blocks)
     times = []
-    for fn in (forward, lambda g, s: reverse(g, s, False), lambda g, s: reverse(g, s, True)):
-        exe = jax.jit(fn).lower(gains, s0).compile()
-        jax.block_until_ready(exe(gains, s0))
-        times.append(best_time(exe, gains, s0, repeat=repeat) / blocks)
+    for exe in (low.compile() for low in lowered):
+        jax.block_until_ready(exe(*args))
+        times.append(best_time(exe, *args, repeat=repeat) / blocks)
     return tuple(times)
+
+
+NOT_KERNELS = {"parameter", "get-tuple-element", "tuple", "constant", "bitcast"}
+
+
+def kernel_census(hlo: str) -> list[collections.Counter]:
+    """The kernels XLA:CPU launches in each loop body of an optimised HLO module
+    (`compiled.as_text()`), largest body first: per body, a count of each kernel's op, a fusion
+    counted by the op at its root ("fusion:pad"); tuple plumbing, constants and bitcasts are not
+    kernels."""
+    bodies = {name: text for name, text in
+              re.findall(r"^(?:ENTRY )?%?([\w.\-]+) [^\n]*\{\n(.*?)\n\}", hlo, re.S | re.M)}
+    op = re.compile(r"^\s*(?:ROOT )?%?[\w.\-]+ = \S+ ([\w\-]+)\(")
+    root = re.compile(r"^\s*ROOT %?[\w.\-]+ = \S+ ([\w\-]+)\(", re.M)
+    census = []
+    for name in dict.fromkeys(re.findall(r"body=%?([\w.\-]+)", hlo)):
+        kernels = collections.Counter()
+        for instr in bodies.get(name, "").splitlines():
+            m = op.match(instr)
+            if not m or m.group(1) in NOT_KERNELS:
+                continue
+            if m.group(1) == "fusion":
+                called = re.search(r"calls=%?([\w.\-]+)", instr).group(1)
+                kernels["fusion:" + root.search(bodies[called]).group(1)] += 1
+            else:
+                kernels[m.group(1)] += 1
+        census.append(kernels)
+    return sorted(census, key=lambda c: -c.total())
 
 
 def parse_sizes(flag: str, texts) -> list[tuple[float, int]]:
@@ -183,10 +225,13 @@ def main(argv=None) -> None:
                     help="also time value_and_grad without checkpointing")
     ap.add_argument("--per-block", type=int, nargs="*", default=[], metavar="B",
                     help="also time one logged block's forward and vjp at these batches")
+    ap.add_argument("--kernels", type=int, default=0, metavar="B",
+                    help="also count the XLA:CPU kernels in each loop body of one logged block's "
+                         "forward and vjp (stages recomputed) at batch B")
     ap.add_argument("--out", default="results/benchmarks/gradients.txt",
                     help="also write the report here ('' for stdout only)")
     args = ap.parse_args(argv)
-    check_flags(args, positive=("repeat", "per_block"))
+    check_flags(args, positive=("repeat", "per_block"), non_negative=("kernels",))
     sizes, memory = parse_sizes("--sizes", args.sizes), parse_sizes("--memory", args.memory)
     cache = tempfile.TemporaryDirectory(prefix="dobjax-cache-")  # cold, then warm, in this run
     jax.config.update("jax_compilation_cache_dir", cache.name)
@@ -198,11 +243,12 @@ def main(argv=None) -> None:
 
     say(machine())
     say(f"before: {load()}")
-    say("scenario 1, tanh, float32; times in seconds: lower = trace + autodiff, compile = XLA "
-        "(cold cache), warm = both again from the persistent cache, kept = the traced program "
-        "kept too (tuning.programs: load + compile); run = best of "
-        f"{args.repeat}; x fwd = run / forward run of the same size")
-    say(HEADER)
+    if sizes or memory:
+        say("scenario 1, tanh, float32; times in seconds: lower = trace + autodiff, compile = "
+            "XLA (cold cache), warm = both again from the persistent cache, kept = the traced "
+            "program kept too (tuning.programs: load + compile); run = best of "
+            f"{args.repeat}; x fwd = run / forward run of the same size")
+        say(HEADER)
     from dobjax import paper_gains
 
     gains = jax.tree.map(jnp.asarray, paper_gains())
@@ -230,6 +276,14 @@ def main(argv=None) -> None:
         fwd, stored, remat = block_costs(batch, blocks=30, repeat=args.repeat)
         say(f"{batch:5d} | {fwd * 1e6:8.1f} {stored * 1e6:8.1f} {stored / fwd:6.2f} | "
             f"{remat * 1e6:9.1f} {remat / fwd:6.2f}")
+    if args.kernels:
+        say(f"XLA:CPU kernels per loop body of one logged block, {args.kernels} flights, 1 device "
+            "(largest bodies first; a fusion is named by the op at its root)")
+        lowered, _ = block_programs(args.kernels, blocks=1)
+        for name, low in (("forward", lowered[0]), ("vjp remat", lowered[2])):
+            for kernels in kernel_census(low.compile().as_text())[:4]:
+                top = ", ".join(f"{k} {n}" for k, n in kernels.most_common(6))
+                say(f"{name:>9} | {kernels.total():4d} | {top}")
     say(f"after: {load()}")
     cache.cleanup()
     if args.out:

@@ -101,6 +101,7 @@ CASES = [
     ("benchmarks.gradients", "--memory 5x-8", "--memory"),
     ("benchmarks.gradients", "--repeat 0", "--repeat"),
     ("benchmarks.gradients", "--per-block 64 0", "--per-block must be a positive number"),
+    ("benchmarks.gradients", "--kernels -1", "--kernels must be a non-negative number"),
     ("benchmarks.sweep", "--flights 0", "--flights"),
     ("benchmarks.sweep", "--horizon nan", "--horizon"),
     ("benchmarks.sweep", "--max-devices 0", "--max-devices"),
