@@ -114,9 +114,10 @@ def best_time(exe, *args, repeat: int) -> float:
 
 def block_programs(batch: int, blocks: int):
     """One logged block of scenario 1's closed loop (`log_every` RK4 steps as a scan, as in
-    `fold`) over `batch` flights, scanned `blocks` times: the forward program, and `jax.vjp` of
-    each block with each stage's intermediates stored (`rk4(remat=False)`) and recomputed
-    (`remat=True`); with the gains and the start states to call them with."""
+    `fold`) over `batch` flights, scanned `blocks` times, as functions of (gains, start states):
+    {"forward", "vjp", "vjp remat"}, `jax.vjp` of each block with each stage's intermediates
+    stored (`rk4(remat=False)`) or recomputed (`remat=True`); and the arguments to call them
+    with."""
     from dobjax import scenarios, sim
 
     cfg, params, gains = scenarios.scenario1(horizon=1.0, disc="tanh")
@@ -146,16 +147,16 @@ def block_programs(batch: int, blocks: int):
             return (jax.tree.map(lambda a: 1e-3 * a, dx), jax.tree.map(jnp.add, acc, dg)), None
         return jax.lax.scan(body, (s, jax.tree.map(jnp.zeros_like, g)), None, length=blocks)[0]
 
-    programs = (forward, lambda g, s: reverse(g, s, False), lambda g, s: reverse(g, s, True))
-    return [jax.jit(fn).lower(gains, s0) for fn in programs], (gains, s0)
+    return {"forward": forward, "vjp": lambda g, s: reverse(g, s, False),
+            "vjp remat": lambda g, s: reverse(g, s, True)}, (gains, s0)
 
 
 def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, float]:
     """Seconds per logged block over `batch` flights: forward, vjp with each stage's
     intermediates stored, vjp with them recomputed; best of `repeat` scans of `blocks` blocks."""
-    lowered, args = block_programs(batch, blocks)
+    programs, args = block_programs(batch, blocks)
     times = []
-    for exe in (low.compile() for low in lowered):
+    for exe in (jax.jit(fn).lower(*args).compile() for fn in programs.values()):
         jax.block_until_ready(exe(*args))
         times.append(best_time(exe, *args, repeat=repeat) / blocks)
     return tuple(times)
@@ -279,9 +280,10 @@ def main(argv=None) -> None:
     if args.kernels:
         say(f"XLA:CPU kernels per loop body of one logged block, {args.kernels} flights, 1 device "
             "(largest bodies first; a fusion is named by the op at its root)")
-        lowered, _ = block_programs(args.kernels, blocks=1)
-        for name, low in (("forward", lowered[0]), ("vjp remat", lowered[2])):
-            for kernels in kernel_census(low.compile().as_text())[:4]:
+        programs, block_args = block_programs(args.kernels, blocks=1)
+        for name in ("forward", "vjp remat"):
+            hlo = jax.jit(programs[name]).lower(*block_args).compile().as_text()
+            for kernels in kernel_census(hlo)[:4]:
                 top = ", ".join(f"{k} {n}" for k, n in kernels.most_common(6))
                 say(f"{name:>9} | {kernels.total():4d} | {top}")
     say(f"after: {load()}")

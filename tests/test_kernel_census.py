@@ -1,4 +1,4 @@
-"""benchmarks.gradients.kernel_census counts the kernels in an optimised HLO module's loop bodies."""
+"""benchmarks.gradients.kernel_census: the kernels in an optimised HLO module's loop bodies."""
 
 import jax
 import jax.numpy as jnp
