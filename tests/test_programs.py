@@ -89,3 +89,40 @@ def test_the_key_covers_static_arguments_shapes_and_dtypes():
                   programs.program_key("f", (1,), "T", [jnp.zeros(4, jnp.float32)]),
                   programs.program_key("f", (1,), "T", [jnp.zeros(3, jnp.int32)])):
         assert other != base
+
+
+# A descent loop on 2 CPU devices, its program split over them (`dobjax.sim.over_devices`, as the
+# tuner's loss is): θ starts on the host and is fed back from each result.
+LOOP = """
+import sys
+import jax, jax.numpy as jnp
+jax.config.update("jax_num_cpu_devices", 2)
+from dobjax.sim import over_devices
+from tuning import programs
+
+def grad(theta, xs):
+    run = over_devices(lambda x, t: jax.vmap(lambda xi: jnp.sin(xi * t["a"]))(x), (True, False),
+                       xs.shape[0])
+    return jax.grad(lambda t: jnp.sum(run(xs, t)))(theta)
+
+step = programs.cached_jit(grad)
+theta, xs = {"a": jnp.asarray(0.5, jnp.float32)}, jnp.arange(4.0, dtype=jnp.float32)
+for _ in range(3):
+    theta = jax.tree.map(lambda a, d: a - 0.1 * d, theta, step(theta, xs))
+print(len(theta["a"].sharding.device_set), step.jitted._cache_size())
+"""
+
+
+def test_with_the_cache_off_an_argument_fed_back_from_a_result_compiles_no_second_program(
+        tmp_path):
+    """A kept program takes its arguments whole on every device (`_Program.flat`); so must
+    `jax.jit` with the cache off, or θ from the host and θ from a result key two programs."""
+    script = tmp_path / "loop.py"
+    script.write_text(LOOP)
+    env = dict(os.environ, DOBJAX_CACHE_DIR="", PYTHONPATH=str(ROOT))
+    proc = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    devices, compiled = map(int, proc.stdout.split())
+    assert devices == 2  # θ came back committed to both devices
+    assert compiled == 1
