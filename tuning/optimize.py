@@ -331,16 +331,22 @@ def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
     return curvature.Method(opt.init, vg, jax.jit(opt.update))
 
 
+def start(method: curvature.Method, theta) -> tuple:
+    """`descent_step`'s tree at θ: (decision variables, optimizer state, best point), placed
+    where each step returns them (`programs.whole`), so that no jitted step compiles twice."""
+    return programs.whole((theta, method.init(theta), theta))
+
+
 def tune(args, cfgs, cc, problems, base):
     """The safeguarded descent; returns (best θ, history, wall time [s])."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
-    theta = to_theta(base, args.tune_filters, args.tune_lead)
     method = make_method(args, cfgs, cc, base, problems)
-    tree = (theta, method.init(theta), theta)  # decision variables, optimizer state, best point
+    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead))
     meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
     if args.resume:
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
+        tree = programs.whole(tree)
     vg, update = method.vg, method.update
 
     from tqdm import tqdm

@@ -111,6 +111,13 @@ def _whole(n_devices: int) -> NamedSharding:
     return NamedSharding(Mesh(np.array(jax.devices()[:n_devices]), ("batch",)), PartitionSpec())
 
 
+def whole(tree):
+    """`tree` whole on every device: where a program whose batch is split over the devices
+    returns its unsplit results. A loop that feeds them back (θ, an optimizer's state) and starts
+    from the host would otherwise call each jitted step with two placements: two compiles."""
+    return jax.device_put(tree, _whole(jax.device_count()))
+
+
 def _export(fun, static_argnums, args, static, treedef, leaves) -> tuple:
     """(exported program, output tree, key impls) of fun at these arguments."""
     impls = _impls(leaves)
@@ -156,9 +163,7 @@ def cached_jit(fun, static_argnums: tuple = ()):
     @functools.wraps(fun)
     def call(*args):
         if folder() is None:  # placed as a kept program's arguments are (`_Program.flat`)
-            whole = _whole(jax.device_count())
-            return jitted(*[a if i in static_argnums else jax.device_put(a, whole)
-                            for i, a in enumerate(args)])
+            return jitted(*[a if i in static_argnums else whole(a) for i, a in enumerate(args)])
         prog, leaves = program(args)
         return prog(leaves)
 

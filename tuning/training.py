@@ -75,9 +75,10 @@ _reference = programs.cached_jit(cost.reference, static_argnums=(0, 1))
 
 
 def problem(cfg: Config, cc: cost.CostConfig, nominal: Params, spec, settle: float, seed: int,
-            count: int, paper: Gains) -> cost.Problem:
-    """The training flights of one scenario, with the paper gains' reference figures on them."""
-    plants, keys = draw_flights(spec, seed, TRAIN_OFFSET, count, nominal)
+            count: int, paper: Gains, start: int = TRAIN_OFFSET) -> cost.Problem:
+    """Flights start … start + count − 1 of one scenario (by default the training flights), with
+    the paper gains' reference figures on them."""
+    plants, keys = draw_flights(spec, seed, start, count, nominal)
     settle = jnp.asarray(settle, dtype=jnp.zeros(()).dtype)
     ref = _reference(cfg, cc, nominal, plants, paper, keys, settle)
     return cost.Problem(nominal, plants, keys, settle, ref)

@@ -12,12 +12,11 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-import jax
 import jax.numpy as jnp
 import numpy as np
 from jax.flatten_util import ravel_pytree
 
-from tuning import cost, curvature, optimize, training
+from tuning import cost, curvature, optimize, programs, training
 
 
 class Problem(NamedTuple):
@@ -32,6 +31,11 @@ class Problem(NamedTuple):
     obj: curvature.Objective  # the tuner's loss as a function of θ
     x0: np.ndarray  # (n,) the start, flattened θ
     unravel: object  # (n,) → θ
+
+    def theta(self, x) -> dict:
+        """θ at the flattened point x, placed where the tuner's steps return θ
+        (`programs.whole`): every jitted step then compiles once for all its callers."""
+        return programs.whole(self.unravel(jnp.asarray(x)))
 
     @property
     def n(self) -> int:
@@ -53,12 +57,8 @@ def tuner_args(scenarios, horizon: float, settle: float, seeds: int, holdout: in
 
 
 def heldout(cfg, cc, nominal, spec, settle, seed: int, count: int, paper) -> cost.Problem:
-    """Flights 0 … count−1 (the gate's) as a `cost.Problem`: `training.problem` at offset 0."""
-    plants, keys = training.draw_flights(spec, seed, 0, count, nominal)
-    settle = jnp.asarray(settle, dtype=jnp.zeros(()).dtype)
-    ref = jax.jit(cost.reference, static_argnums=(0, 1))(cfg, cc, nominal, plants, paper, keys,
-                                                         settle)
-    return cost.Problem(nominal, plants, keys, settle, ref)
+    """Flights 0 … count−1 (the gate's) as a `cost.Problem`."""
+    return training.problem(cfg, cc, nominal, spec, settle, seed, count, paper, start=0)
 
 
 def make(args) -> Problem:
