@@ -1,6 +1,7 @@
 """The tuner's training flights are split over the local devices (`dobjax.sim.over_devices`):
-float32, the loss and its gradient on 2 CPU devices equal 1 device's to rounding, and a program
-split over 2 devices is kept and called by `tuning.programs` as a one-device one is.
+float32, the loss and its gradient on 2 CPU devices equal 1 device's to rounding, a program
+split over 2 devices is kept and called by `tuning.programs` as a one-device one is, and the
+tuner's step programs compile once though θ comes back from each step on both devices.
 
 Each run is a fresh interpreter, since the CPU device count is fixed when JAX starts (and this
 test process runs in float64 on one device).
@@ -59,3 +60,43 @@ def test_loss_and_gradient_on_two_devices_equal_one_device_to_rounding(tmp_path)
         np.testing.assert_allclose(h, g, rtol=1e-4, atol=1e-4 * np.max(np.abs(g)), err_msg=name)
     # ... far below the gradient itself
     assert max(np.max(np.abs(g)) for g in one["grad"].values()) > 1e-3
+
+
+# Three safeguarded steps of each method on 2 devices with the cache off: θ starts on the host
+# and comes back from each step committed to both devices (the flights are split over them).
+STEPS = r"""
+import json
+import jax
+from tuning import curvature, io, optimize
+
+io.configure_jax()
+compiled = {}
+for name in ("adam", "lm"):
+    args = optimize.parse_args(["--seeds", "2", "--horizon", "1", "--settle", "0.5",
+                                "--optimizer", name])
+    _, cc, cfgs, problems, _, base = optimize.setup(args)
+    method = optimize.make_method(args, cfgs, cc, base, problems)
+    tree = optimize.start(method, optimize.to_theta(base, False))
+    meta = dict(step=0, history=[], best=None, scale=1.0)
+    for _ in range(3):
+        tree, meta = optimize.descent_step(tree, meta, method.vg, method.update, problems)
+    jitted = ({"value_and_grad": optimize._reverse.jitted, "update": method.update}
+              if name == "adam" else
+              {"value": curvature.value, "normal_equations": curvature.normal_equations,
+               "step": curvature._lm_step})
+    compiled.update({f"{name} {k}": f._cache_size() for k, f in jitted.items()})
+print(json.dumps(dict(devices=jax.local_device_count(), compiled=compiled)))
+"""
+
+
+def test_each_step_program_compiles_once_on_two_devices():
+    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2",
+               JAX_PLATFORMS="cpu", JAX_ENABLE_X64="0", DOBJAX_CACHE_DIR="")
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")])
+    proc = subprocess.run([sys.executable, "-c", STEPS], env=env, capture_output=True,
+                          text=True, timeout=600, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert out["devices"] == 2
+    assert out["compiled"] == {k: 1 for k in out["compiled"]}, out["compiled"]
+    assert len(out["compiled"]) == 5
