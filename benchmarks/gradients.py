@@ -1,7 +1,7 @@
 """Gradient cost: value_and_grad of a fold-reduced tracking loss against its forward pass.
 
     python -m benchmarks.gradients [--sizes 10x64 50x64] [--memory 50x256] [--repeat 2]
-        [--no-checkpoint] [--per-block 16 64 256 1024] [--kernels 32]
+        [--no-checkpoint] [--forward-mode] [--per-block 16 64 256 1024] [--kernels 32]
         [--out results/benchmarks/gradients.txt]
 
 The loss (`loss`) is the mean over seeds of one flight's mean squared position error (x, y, z against the
@@ -16,7 +16,8 @@ program, lower the call to it, XLA from the cache). Run time is the best of `--r
 the compiled program; the value_and_grad figures are also given as a ratio to the forward pass of
 the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.checkpoint` off (the
 reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
-or saves at each size. Memory is XLA's analysis of the compiled program (arguments + outputs +
+or saves at each size. `--forward-mode` adds value_and_grad in forward mode (`jax.jacfwd`, one
+tangent per gain: what the tuner's `--mode forward` does). Memory is XLA's analysis of the compiled program (arguments + outputs +
 temporaries: the peak it allocates); the `--memory` sizes are compiled, not run.
 `--per-block B …` times one logged block of scenario 1's closed loop (10 RK4 steps as a scan,
 vmapped over B flights, 30 blocks, one device): the forward block against `jax.vjp` of it (primal,
@@ -73,6 +74,16 @@ def loss(g, keys, horizon: float, checkpoint: bool = True):
 
 def loss_and_grad(g, keys, horizon: float, checkpoint: bool = True):
     return jax.value_and_grad(loss)(g, keys, horizon, checkpoint)
+
+
+def loss_and_grad_forward(g, keys, horizon: float, checkpoint: bool = True):
+    """The same in forward mode: `jax.jacfwd` over every gain, the loss carried as aux."""
+    def with_value(g_):
+        value = loss(g_, keys, horizon, checkpoint)
+        return value, value
+
+    grad, value = jax.jacfwd(with_value, has_aux=True)(g)
+    return value, grad
 
 
 STATIC = (2, 3)  # horizon, checkpoint
@@ -224,6 +235,8 @@ def main(argv=None) -> None:
     ap.add_argument("--repeat", type=int, default=2, help="timed calls per program (best kept)")
     ap.add_argument("--no-checkpoint", action="store_true",
                     help="also time value_and_grad without checkpointing")
+    ap.add_argument("--forward-mode", action="store_true",
+                    help="also time value_and_grad in forward mode (jax.jacfwd over every gain)")
     ap.add_argument("--per-block", type=int, nargs="*", default=[], metavar="B",
                     help="also time one logged block's forward and vjp at these batches")
     ap.add_argument("--kernels", type=int, default=0, metavar="B",
@@ -265,6 +278,10 @@ def main(argv=None) -> None:
             nc = build(loss_and_grad, gains, keys, horizon, False)
             t_nc = best_time(nc.exe, gains, keys, repeat=args.repeat)
             say(line(horizon, seeds, "v&g no ckpt", nc, t_nc, t_fwd))
+        if args.forward_mode:
+            fm = build(loss_and_grad_forward, gains, keys, horizon, True)
+            t_fm = best_time(fm.exe, gains, keys, repeat=args.repeat)
+            say(line(horizon, seeds, "v&g jacfwd", fm, t_fm, t_fwd))
     for horizon, seeds in memory:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         say(line(horizon, seeds, "value_and_grad", build(loss_and_grad, gains, keys, horizon,
