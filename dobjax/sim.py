@@ -28,7 +28,7 @@ from typing import NamedTuple
 import jax
 import jax.numpy as jnp
 import numpy as np
-from jax.sharding import Mesh, PartitionSpec
+from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from dobjax import controller, faults, vec, wind
 from dobjax import model as dynamics
@@ -418,19 +418,40 @@ def simulate(cfg: Config, params: Params, gains: Gains, key, model_params=None) 
     return _rollout(cfg, params, gains, key, model_params)
 
 
+def split_devices(n: int, devices=None) -> tuple:
+    """The first of the local `devices` (default: all), as many as the most that divide n."""
+    devices = tuple(jax.local_devices() if devices is None else devices)
+    return devices[:max(k for k in range(1, len(devices) + 1) if n % k == 0)]  # 1 divides
+
+
 def over_devices(fn, batched: tuple, n: int, devices=None):
     """`fn`, which its caller vmaps over axis 0 of the arguments flagged in `batched` (n long),
-    split with `shard_map` over the most local `devices` that divide n; `fn` itself on one.
+    split with `shard_map` over `split_devices(n, devices)`; `fn` itself on one.
 
     Each device flies its share of the batch; the other arguments are copied to every device.
-    Under autodiff the cotangent of a copied argument is summed over the devices."""
-    devices = tuple(jax.local_devices() if devices is None else devices)
-    d = max(k for k in range(1, len(devices) + 1) if n % k == 0)  # 1 always divides
-    if d == 1:
+    Under autodiff the cotangent of a copied argument is summed over the devices, and comes back
+    whole on each of them (`whole_on`)."""
+    devices = split_devices(n, devices)
+    if len(devices) == 1:
         return fn
     batch, whole = PartitionSpec("batch"), PartitionSpec()
-    return jax.shard_map(fn, mesh=Mesh(np.array(devices[:d]), ("batch",)), out_specs=batch,
+    return jax.shard_map(fn, mesh=_mesh(devices), out_specs=batch,
                          in_specs=tuple(batch if b else whole for b in batched), check_vma=False)
+
+
+def _mesh(devices) -> Mesh:
+    return Mesh(np.array(devices), ("batch",))
+
+
+def whole_on(tree, n: int):
+    """`tree` placed whole on each of `split_devices(n)`, as `over_devices(…, n)` returns what it
+    sums over them: a loop that feeds such results back into a jitted step (θ of a descent) and
+    starts from the host would call the step with two placements, which `jax.jit` compiles
+    twice. On one device, `tree` as it is."""
+    devices = split_devices(n)
+    if len(devices) == 1:
+        return tree
+    return jax.device_put(tree, NamedSharding(_mesh(devices), PartitionSpec()))
 
 
 @functools.cache

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -62,21 +63,22 @@ def test_loss_and_gradient_on_two_devices_equal_one_device_to_rounding(tmp_path)
     assert max(np.max(np.abs(g)) for g in one["grad"].values()) > 1e-3
 
 
-# Three safeguarded steps of each method on 2 devices with the cache off: θ starts on the host
-# and comes back from each step committed to both devices (the flights are split over them).
+# Three safeguarded steps of each method with the cache off: θ starts on the host and comes back
+# from each step committed to the devices its flights are split over (`dobjax.sim.split_devices`:
+# 2 of 2 for 2 flights, 3 of 4 for 3).
 STEPS = r"""
-import json
+import json, sys
 import jax
 from tuning import curvature, io, optimize
 
 io.configure_jax()
 compiled = {}
-for name in ("adam", "lm"):
-    args = optimize.parse_args(["--seeds", "2", "--horizon", "1", "--settle", "0.5",
+for name in sys.argv[2:]:
+    args = optimize.parse_args(["--seeds", sys.argv[1], "--horizon", "1", "--settle", "0.5",
                                 "--optimizer", name])
     _, cc, cfgs, problems, _, base = optimize.setup(args)
     method = optimize.make_method(args, cfgs, cc, base, problems)
-    tree = optimize.start(method, optimize.to_theta(base, False))
+    tree = optimize.start(method, optimize.to_theta(base, False), args.seeds)
     meta = dict(step=0, history=[], best=None, scale=1.0)
     for _ in range(3):
         tree, meta = optimize.descent_step(tree, meta, method.vg, method.update, problems)
@@ -85,18 +87,21 @@ for name in ("adam", "lm"):
               {"value": curvature.value, "normal_equations": curvature.normal_equations,
                "step": curvature._lm_step})
     compiled.update({f"{name} {k}": f._cache_size() for k, f in jitted.items()})
-print(json.dumps(dict(devices=jax.local_device_count(), compiled=compiled)))
+print(json.dumps(dict(devices=len(tree[0]["k"].sharding.device_set), compiled=compiled)))
 """
 
 
-def test_each_step_program_compiles_once_on_two_devices():
-    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2",
+@pytest.mark.parametrize("devices, flights, methods, split", [(2, 2, ["adam", "lm"], 2),
+                                                              (4, 3, ["adam"], 3)])
+def test_each_step_program_compiles_once_on_the_devices_its_flights_use(devices, flights,
+                                                                        methods, split):
+    env = dict(os.environ, XLA_FLAGS=f"--xla_force_host_platform_device_count={devices}",
                JAX_PLATFORMS="cpu", JAX_ENABLE_X64="0", DOBJAX_CACHE_DIR="")
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")])
-    proc = subprocess.run([sys.executable, "-c", STEPS], env=env, capture_output=True,
-                          text=True, timeout=600, cwd=ROOT)
+    proc = subprocess.run([sys.executable, "-c", STEPS, str(flights), *methods], env=env,
+                          capture_output=True, text=True, timeout=600, cwd=ROOT)
     assert proc.returncode == 0, proc.stderr[-3000:]
     out = json.loads(proc.stdout.strip().splitlines()[-1])
-    assert out["devices"] == 2
+    assert out["devices"] == split  # θ is where the flights are
     assert out["compiled"] == {k: 1 for k in out["compiled"]}, out["compiled"]
-    assert len(out["compiled"]) == 5
+    assert len(out["compiled"]) == 2 + 3 * ("lm" in methods)

@@ -29,6 +29,7 @@ import numpy as np
 import optax
 
 from dobjax.params import Gains, paper_gains, validate
+from dobjax.sim import whole_on
 from tuning import airframe, cost, curvature, gate, programs, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
@@ -331,10 +332,11 @@ def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
     return curvature.Method(opt.init, vg, jax.jit(opt.update))
 
 
-def start(method: curvature.Method, theta) -> tuple:
+def start(method: curvature.Method, theta, flights: int) -> tuple:
     """`descent_step`'s tree at θ: (decision variables, optimizer state, best point), placed
-    where each step returns them (`programs.whole`), so that no jitted step compiles twice."""
-    return programs.whole((theta, method.init(theta), theta))
+    where each step returns them for problems of `flights` flights (`dobjax.sim.whole_on`), so
+    that no jitted step compiles twice."""
+    return whole_on((theta, method.init(theta), theta), flights)
 
 
 def tune(args, cfgs, cc, problems, base):
@@ -342,11 +344,11 @@ def tune(args, cfgs, cc, problems, base):
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     method = make_method(args, cfgs, cc, base, problems)
-    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead))
+    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead), args.seeds)
     meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
     if args.resume:
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
-        tree = programs.whole(tree)
+        tree = whole_on(tree, args.seeds)
     vg, update = method.vg, method.update
 
     from tqdm import tqdm

@@ -12,11 +12,7 @@ folder of the compilation cache, under a key of everything that determines it:
 A hit deserializes the program (milliseconds) and XLA's part comes from the compilation cache.
 A program must depend on nothing but its arguments (module-level functions of static configs
 and arrays, as the tuner's are). With the compilation cache off (as in the
-tests) it is `jax.jit` itself, called with its array arguments placed as a kept program's are (whole
-on every device). Otherwise an argument made on the host (uncommitted) and the same argument fed
-back from a result (committed to the devices the program splits its batch over) would key two
-programs: the tuner compiled its value_and_grad again at its second step (7.6 s of XLA on the
-2-core Xeon). A file that cannot be read is traced again and rewritten, and
+tests) it is `jax.jit` itself; a file that cannot be read is traced again and rewritten, and
 a folder that cannot be written to only stops the keeping.
 The stored program is the one traced: results equal `jax.jit`'s bit for bit
 (tests/test_programs.py).
@@ -92,7 +88,8 @@ class _Program:
     def __init__(self, exported, out_tree, key_impls):
         self.call, self.dtypes = jax.jit(exported.call), [a.dtype for a in exported.in_avals]
         self.out_tree, self.key_impls = out_tree, key_impls
-        self.place = _whole(exported.nr_devices)  # one device, or those it is split over
+        devices = np.array(jax.devices()[:exported.nr_devices])  # one, or those it is split over
+        self.place = NamedSharding(Mesh(devices, ("batch",)), PartitionSpec())  # each takes all
 
     def flat(self, leaves) -> list:
         """The exported program's arguments: key data for keys, strongly typed, on its device(s),
@@ -104,18 +101,6 @@ class _Program:
 
     def __call__(self, leaves):
         return jax.tree.unflatten(self.out_tree, self.call(*self.flat(leaves)))
-
-
-def _whole(n_devices: int) -> NamedSharding:
-    """Every one of the first `n_devices` devices holds the whole array."""
-    return NamedSharding(Mesh(np.array(jax.devices()[:n_devices]), ("batch",)), PartitionSpec())
-
-
-def whole(tree):
-    """`tree` whole on every device: where a program whose batch is split over the devices
-    returns its unsplit results. A loop that feeds them back (θ, an optimizer's state) and starts
-    from the host would otherwise call each jitted step with two placements: two compiles."""
-    return jax.device_put(tree, _whole(jax.device_count()))
 
 
 def _export(fun, static_argnums, args, static, treedef, leaves) -> tuple:
@@ -162,8 +147,8 @@ def cached_jit(fun, static_argnums: tuple = ()):
 
     @functools.wraps(fun)
     def call(*args):
-        if folder() is None:  # placed as a kept program's arguments are (`_Program.flat`)
-            return jitted(*[a if i in static_argnums else whole(a) for i, a in enumerate(args)])
+        if folder() is None:
+            return jitted(*args)
         prog, leaves = program(args)
         return prog(leaves)
 

@@ -97,14 +97,14 @@ class Fns:
 
     def __init__(self, p):
         self.p = p
-        self.theta0 = p.theta(p.x0)
+        self.theta0 = p.unravel(jnp.asarray(p.x0))
         self.vg = optimize.make_value_and_grad(p.cfgs, p.cc, p.base, "reverse")
         self._pop = jax.jit(jax.vmap(lambda x: p.obj.loss(p.unravel(x), p.train, p.base)[0]))
         self.compile_s = {}
 
     def forward(self, x, problems=None):
         p = self.p
-        return curvature.value(p.theta(x), p.train if problems is None else problems,
+        return curvature.value(p.unravel(jnp.asarray(x)), p.train if problems is None else problems,
                                p.obj, p.base)[0]
 
     def population(self, X):
@@ -138,7 +138,7 @@ def prestudy(p, fns, args) -> tuple[list, float, float]:
 
 def judge(p, x) -> dict:
     """The validation gate on the held-out flights for the gains at x (every scenario)."""
-    tuned = jax.tree.map(np.asarray, optimize.to_gains(p.theta(x), p.base))
+    tuned = jax.tree.map(np.asarray, optimize.to_gains(p.unravel(jnp.asarray(x)), p.base))
     a = p.args
     out = {}
     for name, (cfg, nominal, spec, settle) in p.scen.items():

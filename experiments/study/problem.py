@@ -16,7 +16,7 @@ import jax.numpy as jnp
 import numpy as np
 from jax.flatten_util import ravel_pytree
 
-from tuning import cost, curvature, optimize, programs, training
+from tuning import cost, curvature, optimize, training
 
 
 class Problem(NamedTuple):
@@ -31,11 +31,6 @@ class Problem(NamedTuple):
     obj: curvature.Objective  # the tuner's loss as a function of θ
     x0: np.ndarray  # (n,) the start, flattened θ
     unravel: object  # (n,) → θ
-
-    def theta(self, x) -> dict:
-        """θ at the flattened point x, placed where the tuner's steps return θ
-        (`programs.whole`): every jitted step then compiles once for all its callers."""
-        return programs.whole(self.unravel(jnp.asarray(x)))
 
     @property
     def n(self) -> int:

@@ -65,7 +65,7 @@ class TunerRun(Run):
         self.kind, self.rho, self.F, self.problems = optimizer, rho, p.forward_flight_s, p.train
         args = types.SimpleNamespace(optimizer=optimizer, lr=lr, clip=clip, mode="reverse")
         self.method = optimize.make_method(args, p.cfgs, p.cc, p.base, p.train)
-        self.tree = optimize.start(self.method, p.theta(self.x0))
+        self.tree = optimize.start(self.method, p.unravel(jnp.asarray(self.x0)), p.args.seeds)
         self.meta = dict(step=0, history=[], best=None, scale=1.0)
         first = {"lbfgs": 1 + rho["vg"], "lm": 1 + rho["jac"]}.get(optimizer, rho["vg"])
         self.next_cost = first * self.F  # then: what its last step cost
