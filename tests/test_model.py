@@ -238,5 +238,6 @@ def test_a_closed_loop_evaluation_computes_each_angles_sine_and_cosine_once():
     for fn in (field, vjp):
         hlo = jax.jit(fn).lower(s0).compile().as_text()
         batched = [line for line in hlo.splitlines() if " f64[32,1]{1,0} " in line]
-        counts = {op: sum(f" {op}(" in line for line in batched) for op in ("sine", "cosine", "tan")}
+        counts = {op: sum(f" {op}(" in line for line in batched)
+                  for op in ("sine", "cosine", "tan")}
         assert counts == {"sine": 3, "cosine": 3, "tan": 1}, (fn, counts)

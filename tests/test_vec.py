@@ -84,7 +84,8 @@ def test_once_returns_its_values_and_xla_computes_each_once():
         # reads that XLA fuses apart: each reduction is a fusion of its own
         return [jnp.sum(s * c), jnp.max(s / c), jnp.min(s + c), jnp.prod(s - 2.0 * c)]
 
-    for got, want in zip(jax.jit(lambda x: reads(x, True))(x), jax.jit(lambda x: reads(x, False))(x)):
+    shared, plain = (jax.jit(lambda x, share=share: reads(x, share))(x) for share in (True, False))
+    for got, want in zip(shared, plain):
         assert np.array_equal(got, want)
     assert _count("sine", lambda x: reads(x, True), x) == 1
     assert _count("sine", lambda x: reads(x, False), x) > 1  # what `once` is for
