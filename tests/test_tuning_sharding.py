@@ -65,7 +65,8 @@ def test_loss_and_gradient_on_two_devices_equal_one_device_to_rounding(tmp_path)
 
 # Three safeguarded steps of each method with the cache off: θ starts on the host and comes back
 # from each step committed to the devices its flights are split over (`dobjax.sim.split_devices`:
-# 2 of 2 for 2 flights, 3 of 4 for 3).
+# 2 of 2 for 2 flights, 3 of 4 for 3). After LM, the CMA-ES study's forward pass and Jacobian
+# (`experiments.study`) on the same flights call the same programs again.
 STEPS = r"""
 import json, sys
 import jax
@@ -86,7 +87,14 @@ for name in sys.argv[2:]:
               if name == "adam" else
               {"value": curvature.value, "normal_equations": curvature.normal_equations,
                "step": curvature._lm_step})
-    compiled.update({f"{name} {k}": f._cache_size() for k, f in jitted.items()})
+    compiled.update({f"{name} {k}": f for k, f in jitted.items()})
+if "lm" in sys.argv[2:]:  # the study's calls on the same flights, from a θ made on the host
+    from experiments.study import cli as study, diagnostics, problem
+    n = int(sys.argv[1])
+    p = problem.make(problem.tuner_args(["scenario1"], 1.0, 0.5, n, n, 0, False))
+    study.Fns(p).forward(p.x0)
+    diagnostics.normal_equations(p, p.x0)
+compiled = {k: f._cache_size() for k, f in compiled.items()}
 print(json.dumps(dict(devices=len(tree[0]["k"].sharding.device_set), compiled=compiled)))
 """
 

@@ -97,21 +97,20 @@ class Fns:
 
     def __init__(self, p):
         self.p = p
-        self.theta0 = p.unravel(jnp.asarray(p.x0))
+        self.theta0 = p.theta(p.x0)
         self.vg = optimize.make_value_and_grad(p.cfgs, p.cc, p.base, "reverse")
         self._pop = jax.jit(jax.vmap(lambda x: p.obj.loss(p.unravel(x), p.train, p.base)[0]))
         self.compile_s = {}
 
-    def forward(self, x, problems=None):
+    def forward(self, x, held: bool = False):
         p = self.p
-        return curvature.value(p.unravel(jnp.asarray(x)), p.train if problems is None else problems,
-                               p.obj, p.base)[0]
+        return curvature.value(p.theta(x, held), p.held if held else p.train, p.obj, p.base)[0]
 
     def population(self, X):
         return self._pop(X)
 
     def heldout(self, x) -> dict:
-        val, aux = self.forward(x, self.p.held)
+        val, aux = self.forward(x, held=True)
         return dict(loss=float(val), objective=float(aux["objective"]),
                     penalty=float(aux["penalty"]), n_diverged=int(aux["n_diverged"]))
 

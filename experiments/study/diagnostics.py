@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 
-import jax.numpy as jnp
 import numpy as np
 from jax.flatten_util import ravel_pytree
 
@@ -21,7 +20,7 @@ from tuning import curvature, optimize
 
 def normal_equations(p, x):
     """JᵀJ of the training residuals at the flattened point x (LM's compiled program)."""
-    _, A, _, _ = curvature.normal_equations(p.obj, p.unravel(jnp.asarray(x)), p.train, p.base)
+    _, A, _, _ = curvature.normal_equations(p.obj, p.theta(x), p.train, p.base)
     return np.asarray(A)
 
 
@@ -36,7 +35,7 @@ def conditioning(p, x) -> dict:
 def gradient_spread(p, draws: int = 3) -> dict:
     """Gradients at x0 on `draws` training-flight draws (seed s, s+1, …)."""
     vg = optimize.make_value_and_grad(p.cfgs, p.cc, p.base, "reverse")
-    theta = p.unravel(jnp.asarray(p.x0))
+    theta = p.theta(p.x0)
     gs = []
     for k in range(draws):
         train = p.train if k == 0 else optimize.setup(

@@ -16,6 +16,7 @@ import jax.numpy as jnp
 import numpy as np
 from jax.flatten_util import ravel_pytree
 
+from dobjax.sim import whole_on
 from tuning import cost, curvature, optimize, training
 
 
@@ -35,6 +36,12 @@ class Problem(NamedTuple):
     @property
     def n(self) -> int:
         return self.x0.shape[0]
+
+    def theta(self, x, held: bool = False):
+        """θ at the flat point x, placed where the descent's steps leave theirs on the training
+        (or held-out) flights (`optimize.start`), so that no program compiles twice."""
+        flights = self.args.validate if held else self.args.seeds
+        return whole_on(self.unravel(jnp.asarray(x)), flights)
 
     @property
     def forward_flight_s(self) -> float:
