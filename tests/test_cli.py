@@ -105,6 +105,7 @@ CASES = [
     ("benchmarks.sweep", "--flights 0", "--flights"),
     ("benchmarks.sweep", "--horizon nan", "--horizon"),
     ("benchmarks.sweep", "--max-devices 0", "--max-devices"),
+    ("benchmarks.sweep", "--batches 16 0", "--batches"),
     ("benchmarks.throughput", "--horizon 0", "--horizon"),
     ("benchmarks.throughput", "--batches 1 0", "--batches"),
     ("benchmarks.throughput", "--repeats -1", "--repeats"),

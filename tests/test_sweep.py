@@ -112,6 +112,20 @@ def test_sharded_over_four_devices_equals_unsharded(runs, tmp_path):
             == json.loads((runs["a"] / "summary.json").read_text())["gains"]["paper"]["diverged"])
 
 
+def test_the_sweep_benchmark_forces_its_devices_after_the_command_line_set_up_jax():
+    """`cli_errors` configures JAX before `main` runs; the benchmark still gets its 2 devices."""
+    cmd = [sys.executable, "-m", "benchmarks.sweep", "--flights", "2", "--horizon", "0.05",
+           "--max-devices", "2", "--batches", "16"]
+    env = {k: v for k, v in os.environ.items() if k != "JAX_NUM_CPU_DEVICES"}
+    proc = subprocess.run(cmd, cwd=ROOT, env=dict(env, DOBJAX_CACHE_DIR=""), capture_output=True,
+                          text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = [ln.split() for ln in proc.stdout.splitlines() if ln and ln.split()[0].isdigit()]
+    assert [(r[0], r[1], r[2]) for r in rows] == [("1", "16", "64"), ("1", "16", "16"),
+                                                   ("1", "16", "256"), ("2", "16", "64")]
+    assert all(float(r[5]) > 0 for r in rows)  # flights/s
+
+
 def _assert_same_flights(one, other):
     """Draws and flags identical, metrics to float64 rounding (see the sharded test)."""
     assert len(one) == len(other)
