@@ -20,10 +20,11 @@ from tuning.io import check_flags, cli_errors
 
 
 def _grid(max_devices: int, batches):
-    """(devices, batch, chunk): batch sweep, chunk sweep, then device sweep (batch 16)."""
+    """(devices, batch, chunk): batch sweep, chunk sweep (batch 16), then each batch on more
+    devices."""
     rows = [(1, b, 64) for b in batches]
     rows += [(1, 16, c) for c in (16, 256)]
-    rows += [(d, 16, 64) for d in (2, 4, 8) if d <= max_devices]
+    rows += [(d, b, 64) for d in (2, 4, 8) if d <= max_devices for b in batches]
     return rows
 
 

@@ -68,6 +68,18 @@ def test_a_chunk_is_at_least_two_groups_per_device():
     assert montecarlo.chunk_size(4096, 256, 16, 2) == 256
 
 
+def test_a_short_sweep_is_flown_narrower_not_padded():
+    """The vmap width is `--batch` where n fills two groups of it on every device, else
+    ⌈n / (2 devices)⌉: a 16-flight sweep on 2 devices flies 16 flights, not 2 × 64 × 2."""
+    assert montecarlo.width(4096, 64, 2) == 64
+    assert montecarlo.width(256, 64, 2) == 64  # exactly two groups of 64 on each device
+    assert montecarlo.width(200, 64, 2) == 50
+    assert montecarlo.width(16, 64, 2) == 4
+    assert montecarlo.width(3, 64, 2) == 1
+    assert montecarlo.width(12, 2, 1) == 2  # a --batch below the cap is kept
+    assert montecarlo.chunk_size(16, 256, montecarlo.width(16, 64, 2), 2) == 16
+
+
 def test_outputs(runs):
     rows = _rows(runs["a"])
     assert len(rows) == 2 * N and {r["gains"] for r in rows} == {"paper", "baseline_gains"}

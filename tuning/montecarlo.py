@@ -87,6 +87,16 @@ class Result(NamedTuple):
     chunk: int  # flights per jitted call, as used
 
 
+BATCH = 64  # flights vmapped together per device, by default (README, Monte-Carlo sweeps)
+
+
+def width(n: int, batch: int, devices: int) -> int:
+    """Flights vmapped together per device: `batch`, or fewer where n flights do not fill two
+    groups of it on every device (`chunk_size`), so that a short sweep is not padded to
+    2 × batch × devices flights. The width fixes the last bits of every flight's metrics."""
+    return max(1, min(batch, -(-n // (2 * devices))))
+
+
 def chunk_size(n: int, chunk: int, batch: int, devices: int) -> int:
     """Flights per jitted call: `chunk` rounded up to a multiple of batch × devices, and down to
     what n flights need, but at least two groups per device: XLA inlines a loop of one trip into
@@ -96,12 +106,13 @@ def chunk_size(n: int, chunk: int, batch: int, devices: int) -> int:
 
 
 def run(cfg: Config, nominal: Params, gains_sets: dict, spec, n: int, *, seed: int = 0,
-        chunk: int = 256, batch: int = 16, settle: float = 10.0, mesh: Mesh | None = None,
+        chunk: int = 256, batch: int = BATCH, settle: float = 10.0, mesh: Mesh | None = None,
         progress: bool = False, store=None) -> Result:
     """Fly n flights per gains set on the same draws; chunked, sharded over `mesh`'s batch axis.
 
-    `batch` flights are vmapped together on a device (results depend on it in the last bits);
-    `chunk` (see `chunk_size`) changes nothing but memory and speed.
+    `batch` flights (`width`: fewer for a short sweep) are vmapped together on a device (results
+    depend on it in the last bits); `chunk` (see `chunk_size`) changes nothing but memory and
+    speed.
 
     `store` (e.g. `tuning.sweep_io.ChunkStore`) makes a run resumable: chunk c is loaded with
     `store.load(c)` when `store.has(c)`, otherwise flown and handed to `store.save(c, draws,
@@ -110,6 +121,7 @@ def run(cfg: Config, nominal: Params, gains_sets: dict, spec, n: int, *, seed: i
     from tqdm import tqdm
 
     mesh = make_mesh() if mesh is None else mesh
+    batch = width(n, batch, mesh.devices.size)
     chunk = chunk_size(n, chunk, batch, mesh.devices.size)
     starts = range(0, n, chunk)
     done = np.array([store is not None and store.has(c) for c in range(len(starts))])

@@ -16,7 +16,10 @@ Reproducibility. The same command gives a bitwise-identical flights.csv and summ
 go to run.json). Each device scans over groups of `--batch` flights, one vmap per group, so the
 per-flight program does not depend on `--chunk`: any chunk size gives bitwise-identical results
 (a chunk holds at least two groups per device: XLA inlines a loop of one trip, fusing it with the
-code around it, which changes last bits).
+code around it, which changes last bits). The vmap width itself changes the last bits (other
+fused loops): `--batch`, default 64, or fewer flights where the sweep has fewer than two groups
+per device (`montecarlo.width`; summary.json records the width flown). 64 flies 1.6-1.7x as fast
+as 16, the default before, with which the older sweeps in results/ were flown.
 Device count: a mesh of several devices is compiled by XLA's SPMD pipeline, which fuses
 differently from the single-device one, and FMA contraction inside a fusion changes the last bit
 of a few operations (the DOB estimate z + L_d·x, eq 27, is one), which the closed loop then
@@ -44,7 +47,7 @@ from dobjax.metrics import T_SKIP
 from dobjax.params import validate
 from tuning import airframe, sweep_io, uncertainty
 from tuning.io import check_flags, prepare_folder, to_json, write_atomic
-from tuning.montecarlo import chunk_size, make_mesh, run
+from tuning.montecarlo import BATCH, chunk_size, make_mesh, run, width
 from tuning.stats import summarize
 from tuning.sweep_figures import figures
 
@@ -67,8 +70,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--settle", type=float,
                     help="error metrics from this time [s] (default 10, or horizon/2 if shorter)")
     ap.add_argument("--chunk", type=int, default=256, help="flights per jitted call")
-    ap.add_argument("--batch", type=int, default=16,
-                    help="flights vmapped together per device (fixes the last bits of results)")
+    ap.add_argument("--batch", type=int, default=BATCH,
+                    help="flights vmapped together per device, at most (fixes the last bits of "
+                         "results)")
     ap.add_argument("--devices", type=int, help="use the first N devices (default all)")
     ap.add_argument("--out", help="output folder (required unless --replot)")
     ap.add_argument("--resume", action="store_true",
@@ -146,9 +150,10 @@ def main(argv=None) -> int:
         validate(cfg, nominal, g)
     mesh = make_mesh(args.devices)
     devices = int(mesh.devices.size)
-    chunk = chunk_size(args.seeds, args.chunk, args.batch, devices)
+    batch = width(args.seeds, args.batch, devices)
+    chunk = chunk_size(args.seeds, args.chunk, batch, devices)
     meta = dict(scenario=args.scenario, flights=args.seeds, seed=args.seed, horizon_s=cfg.horizon,
-                dt_s=cfg.dt, disc=cfg.disc, settle_s=settle, t_skip_s=T_SKIP, batch=args.batch,
+                dt_s=cfg.dt, disc=cfg.disc, settle_s=settle, t_skip_s=T_SKIP, batch=batch,
                 dtype=str(jnp.zeros(()).dtype), gains_sources={k: s for k, s in zip(
                     gains_sets, [args.gains] + ([args.compare] if args.compare else []))},
                 uncertainty=uncertainty.spec_dict(spec), inactive=inactive,
@@ -169,7 +174,7 @@ def main(argv=None) -> int:
 
     t0 = time.perf_counter()
     result = run(cfg, nominal, gains_sets, spec, args.seeds, seed=args.seed, chunk=args.chunk,
-                 batch=args.batch, settle=settle, mesh=mesh, progress=not args.quiet, store=store)
+                 batch=batch, settle=settle, mesh=mesh, progress=not args.quiet, store=store)
     wall = time.perf_counter() - t0
     if not writer:
         return 0
