@@ -57,6 +57,7 @@ def main(argv=None) -> int:
     print(f"{'devices':>7} {'batch':>5} {'chunk':>5} {'compile_s':>9} {'run_s':>7} "
           f"{'flights/s':>9} {'sim-s/s':>8}")
     for devices, batch, chunk in _grid(args.max_devices, args.batches):
+        batch = montecarlo.width(args.flights, batch, devices)  # as flown (and printed)
         mesh = montecarlo.make_mesh(devices)
         kw = dict(chunk=chunk, batch=batch, settle=settle, mesh=mesh)
         t0 = time.perf_counter()

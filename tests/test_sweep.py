@@ -126,7 +126,7 @@ def test_sharded_over_four_devices_equals_unsharded(runs, tmp_path):
 
 def test_the_sweep_benchmark_forces_its_devices_after_the_command_line_set_up_jax():
     """`cli_errors` configures JAX before `main` runs; the benchmark still gets its 2 devices."""
-    cmd = [sys.executable, "-m", "benchmarks.sweep", "--flights", "2", "--horizon", "0.05",
+    cmd = [sys.executable, "-m", "benchmarks.sweep", "--flights", "64", "--horizon", "0.05",
            "--max-devices", "2", "--batches", "16"]
     env = {k: v for k, v in os.environ.items() if k != "JAX_NUM_CPU_DEVICES"}
     proc = subprocess.run(cmd, cwd=ROOT, env=dict(env, DOBJAX_CACHE_DIR=""), capture_output=True,
