@@ -55,7 +55,7 @@ def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
     H = Filter(stack([h.y for h in H]), stack([h.dy for h in H]))
     z0 = observer.initial_state(X0, gains.Ld, params)
     cs = CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0, jnp.zeros(4, dtype=X0.dtype))
-    return cs._replace(u=law(X0, cs, gains, params, cfg)[0])
+    return cs._replace(u=law(X0, model.terms(X0, params), cs, gains, params, cfg)[0])
 
 
 def lead(U_d, u, L, params: Params):
@@ -73,20 +73,20 @@ def lead(U_d, u, L, params: Params):
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """Control law, actuator lead and controller dynamics. Returns (U (4,), CtrlState rate,
     d̂ (6,)). The DOB is driven by U, the command the motors receive."""
-    U_d, dH, dw, dhat = law(X, cs, gains, params, cfg)
+    t = model.terms(X, params)  # one evaluation for the law and the DOB's f(x, u)
+    U_d, dH, dw, dhat = law(X, t, cs, gains, params, cfg)
     U, du = lead(U_d, cs.u, gains.lead, params)
-    dz = observer.rate(cs.z, X, U, gains.Ld, params)
+    dz = observer.rate(dhat, X, U, gains.Ld, params, t)
     return U, CtrlState(dH, dw, dz, du), dhat
 
 
-def law(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
-    """The paper's control law, eqs (32–80). Returns (U_d (4,), command-filter rates,
-    compensator rates (7, 2), d̂ (6,))."""
+def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
+    """The paper's control law, eqs (32–80), at X with the model's `terms` t there. Returns
+    (U_d (4,), command-filter rates, compensator rates (7, 2), d̂ (6,))."""
     k1, k2, k3, k4, k5, k6 = unstack(jnp.asarray(gains.k))
     baseline = cfg.controller == "baseline"
     sgn = discontinuity(cfg.disc, gains.eps)
     l2, l4, l6 = (0.0, 0.0, 0.0) if baseline else unstack(jnp.asarray(gains.l))
-    t = model.terms(X, params)
     dhat = observer.estimate(cs.z, X, gains.Ld, params)
     hd2, hd4, hd6 = unstack((model.h_diag(params) * dhat).reshape(3, 2))  # h2 d̂, h4 d̂, h6 d̂
     y, dy = unstack(cs.H.y), unstack(cs.H.dy)

@@ -109,9 +109,10 @@ def h_diag(params: Params):
                   one / params.m, one / params.I[2]])
 
 
-def f(X, U, params: Params):
-    """The controller's model f(x, u) of eq (24–25); U = [U1, U2, U3, U4]."""
-    t = terms(X, params)
+def f(X, U, params: Params, t=None):
+    """The controller's model f(x, u) of eq (24–25); U = [U1, U2, U3, U4]. `t`: `terms(X,
+    params)`, where the caller has it already (the controller shares it with its law)."""
+    t = terms(X, params) if t is None else t
     _, x2, _, x4, _, x6 = unstack(X.reshape(6, 2))
     u1, u2, u3, u4 = unstack(U)
     return jnp.concatenate([

@@ -11,13 +11,14 @@ def estimate(z, X, Ld, params: Params):
     return z + Ld * model.Bd_pinv(X, params)
 
 
-def rate(z, X, U, Ld, params: Params):
-    """ż = −L B_d z − L (f(x, u) + B_d L x) with L B_d = L_d, eq (27). (6,)
+def rate(dhat, X, U, Ld, params: Params, t=None):
+    """ż of eq (27), ż = −L B_d z − L (f(x, u) + B_d L x), from d̂ = z + L x: with L B_d = L_d and
+    B_d⁺ B_d = I it is ż = −L_d (d̂ + B_d⁺ f(x, u)). (6,) `t`: the model's `terms(X, params)`, if
+    the caller has them.
 
     Equivalent to d̂' = L_d (d − d̂) (eq 31): each channel is a first-order lag of the true d.
     """
-    Lx = Ld * model.Bd_pinv(X, params)
-    return -Ld * z - Ld * model.Bd_pinv(model.f(X, U, params) + model.Bd(Lx, params), params)
+    return -Ld * (dhat + model.Bd_pinv(model.f(X, U, params, t), params))
 
 
 def initial_state(X0, Ld, params: Params):

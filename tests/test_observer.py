@@ -42,8 +42,8 @@ def test_rate_and_estimate_are_eq27_with_L_equal_Ld_Bd_pinv():
         f = np.asarray(model.f(jnp.asarray(X), jnp.asarray(U), P))
         zdot = -L @ Bd @ z - L @ (f + Bd @ L @ X)  # eq 27
         dhat = z + L @ X
-        got_rate = observer.rate(jnp.asarray(z), jnp.asarray(X), jnp.asarray(U), jnp.asarray(Ld), P)
         got_est = observer.estimate(jnp.asarray(z), jnp.asarray(X), jnp.asarray(Ld), P)
+        got_rate = observer.rate(got_est, jnp.asarray(X), jnp.asarray(U), jnp.asarray(Ld), P)
         np.testing.assert_allclose(np.asarray(got_rate), zdot, rtol=1e-11, atol=1e-9)
         np.testing.assert_allclose(np.asarray(got_est), dhat, rtol=1e-12, atol=1e-10)
 
@@ -74,7 +74,7 @@ def _fly(force_fn, F, moment_fn, M, n):
         X, z = s
         Xdot = model.plant(X, jnp.asarray(U0), force_fn(t, F), P)
         Xdot = Xdot.at[jnp.array([6, 7, 11])].add(moment_fn(t, M) / inertia)  # d_up, d_uq, d_ur
-        return Xdot, observer.rate(z, X, jnp.asarray(U0), Ld, P)
+        return Xdot, observer.rate(observer.estimate(z, X, Ld, P), X, jnp.asarray(U0), Ld, P)
 
     def step(s, k):
         t = k * DT
