@@ -12,7 +12,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from dobjax import model, observer
+from dobjax import controller, model, observer, scenarios
 from dobjax.params import Params
 
 P = Params()
@@ -46,6 +46,26 @@ def test_rate_and_estimate_are_eq27_with_L_equal_Ld_Bd_pinv():
         got_rate = observer.rate(got_est, jnp.asarray(X), jnp.asarray(U), jnp.asarray(Ld), P)
         np.testing.assert_allclose(np.asarray(got_rate), zdot, rtol=1e-11, atol=1e-9)
         np.testing.assert_allclose(np.asarray(got_est), dhat, rtol=1e-12, atol=1e-10)
+
+
+def test_the_controllers_dob_flies_eq27_and_evaluates_the_models_terms_once(monkeypatch):
+    """In the closed loop's controller the DOB's ż is eq 27 at the state and the command U it
+    returns, with d̂ = z + L x; the law and the DOB share one evaluation of the model's terms."""
+    cfg, params, gains = scenarios.scenario1()
+    X = jnp.asarray(X0)
+    cs = controller.initial_state(X, gains, params, cfg)
+    z = cs.z + jnp.asarray(np.random.default_rng(1).normal(0.0, 2.0, 6))
+    calls = []
+    terms = model.terms
+    monkeypatch.setattr(model, "terms", lambda *a: calls.append(a) or terms(*a))
+    U, rates, dhat = controller.control(X, cs._replace(z=z), gains, params, cfg)
+    assert len(calls) == 1
+    Bd = Bd_by_hand()
+    L = np.diag(np.asarray(gains.Ld)) @ np.linalg.pinv(Bd)  # eq 29
+    f = np.asarray(model.f(X, U, params))
+    zdot = -L @ Bd @ np.asarray(z) - L @ (f + Bd @ L @ X0)  # eq 27
+    np.testing.assert_allclose(np.asarray(dhat), np.asarray(z) + L @ X0, rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(np.asarray(rates.z), zdot, rtol=1e-11, atol=1e-9)
 
 
 def test_initial_state_gives_zero_estimate():
