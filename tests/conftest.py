@@ -21,6 +21,16 @@ jax.config.update("jax_num_cpu_devices", 1)
 # The XLA:CPU flags of the command lines, for the whole session (JAX has not started yet).
 xla_flags()
 
+# The longest files (`--durations`, in the tree), handed out first: with `--dist loadfile` a long
+# file handed out last keeps one worker busy while the other has nothing left to run.
+LONGEST_FIRST = ("test_tuning.py", "test_curvature.py", "test_tuning_sharding.py",
+                 "test_gradient_vs_cmaes.py", "test_tuning_cli.py", "test_sweep.py", "test_sim.py")
+
+
+def pytest_collection_modifyitems(items):
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: the rest in order
+
 
 @pytest.fixture(autouse=True, scope="module")
 def _free_compiled_programs():
