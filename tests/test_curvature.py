@@ -1,4 +1,4 @@
-"""tuning.curvature: L-BFGS (zoom line search) and Levenberg–Marquardt inside the tuner's safeguard.
+"""tuning.curvature: L-BFGS (strong-Wolfe line search) and Levenberg–Marquardt inside the tuner's safeguard.
 
 Convex and Rosenbrock least squares with known minimisers check that each method converges to the
 minimum through `optimize.descent_step`; a short flight checks the residual form against
@@ -58,7 +58,7 @@ def _run(method, theta, steps):
 def test_quadratic_converges_to_the_normal_equations(name):
     obj = Quadratic()
     method = {"lbfgs": curvature.lbfgs, "lm": curvature.lm}[name](obj, None, None)
-    step = {"lbfgs": curvature._lbfgs_step, "lm": curvature._lm_step}[name]
+    step = {"lbfgs": curvature._direction, "lm": curvature._lm_step}[name]
     compiled = step._cache_size()
     tree, meta = _run(method, {"x": jnp.zeros(3)}, 12)
     assert step._cache_size() - compiled <= 1  # the first state has the types the step returns
@@ -114,13 +114,57 @@ def test_lbfgs_reuses_the_line_search_gradient():
     total_ls = 0
     for _ in range(4):
         d, state = method.update({}, state, theta)
-        total_ls += int(state.inner[-1].info.num_linesearch_steps)
+        total_ls += int(state.n_ls)
         theta = jax.tree.map(lambda a, b: a + b, theta, d)
     assert int(state.n_vg) == total_ls + 1
     # a point the safeguard moved (here: back to the start) is never given the stored gradient
     _, moved = method.update({}, state, {"x": jnp.zeros(3)})
-    n_ls = int(moved.inner[-1].info.num_linesearch_steps)
+    n_ls = int(moved.n_ls)
     assert int(moved.n_vg) == int(state.n_vg) + 1 + n_ls
+
+
+def _line(f, df):
+    return lambda a: (f(a), df(a), a)
+
+
+@pytest.mark.parametrize("f, df, alpha, n", [
+    (lambda a: (a - 2.0) ** 2, lambda a: 2.0 * (a - 2.0), 1.0, 1),     # the full step is Wolfe
+    (lambda a: (a - 20.0) ** 2, lambda a: 2.0 * (a - 20.0), 2.0, 2),   # |φ'(2)| = 36 = c2 |φ'(0)|
+    (lambda a: (a - 1.0) ** 2 if a <= 0.3 else np.inf,                  # +∞ past 0.3: halved from
+     lambda a: 2.0 * (a - 1.0) if a <= 0.3 else np.nan, 0.25, 3),      # 1 (no cubic) to 0.25
+])
+def test_wolfe_search_by_hand(f, df, alpha, n):
+    a, payload, evals = curvature.wolfe_search(_line(f, df), f(0.0), df(0.0))
+    assert (a, payload, evals) == (alpha, alpha, n)
+
+
+def test_wolfe_search_zooms_into_an_overshot_step_and_meets_both_conditions():
+    """φ = (α − 0.01)²: the full step overshoots 100-fold; the zoom's cubic is exact on a
+    quadratic but kept inside the bracket's middle 80 %, so it reaches 0.01 in three steps."""
+    f, df = (lambda a: (a - 0.01) ** 2), (lambda a: 2.0 * (a - 0.01))
+    a, _, evals = curvature.wolfe_search(_line(f, df), f(0.0), df(0.0))
+    assert f(a) <= f(0.0) + 1e-4 * a * df(0.0) and abs(df(a)) <= 0.9 * abs(df(0.0))
+    assert a == pytest.approx(0.01, rel=1e-12) and evals == 3  # 1 → 0.1 → 0.01
+
+
+def test_wolfe_search_never_steps_uphill():
+    up = _line(lambda a: 1.0 + a, lambda a: 1.0)
+    assert curvature.wolfe_search(up, 1.0, 1.0) == (0.0, None, 0)  # not a descent direction
+    # a slope that lies (φ rises): every trial fails, and the search stays at α = 0
+    assert curvature.wolfe_search(up, 1.0, -1.0, max_evals=5) == (0.0, None, 5)
+
+
+def test_lbfgs_evaluates_through_its_one_value_and_grad():
+    """Every value_and_grad of an L-BFGS run, the line search's included, is a call of the
+    given `vg` (the tuner's one compiled program): the calls equal the state's count."""
+    calls = []
+
+    def vg(theta, problems):
+        calls.append(1)
+        return curvature._value_and_grad(theta, problems, Quadratic(), None)
+    method = curvature.lbfgs(Quadratic(), None, None, vg=vg)
+    tree, _ = _run(method, {"x": jnp.zeros(3)}, 6)
+    assert len(calls) == int(tree[1].n_vg) > 6
 
 
 def test_lm_refused_step_raises_the_damping_and_reuses_the_jacobian():

@@ -1,15 +1,18 @@
-"""Curvature-aware steps of the tuner: L-BFGS with a zoom line search, and Levenberg–Marquardt.
+"""Curvature-aware steps of the tuner: L-BFGS with a strong-Wolfe line search, and Levenberg–Marquardt.
 
 Both are `Method`s of `tuning.optimize.descent_step`, the safeguard every optimizer runs inside
 (a point worse than the best seen is refused, θ goes back and the step is halved). Each does its
 own globalisation inside `update`, so a step it returns has already been seen to descend and the
 safeguard is the backstop, not the step-size control:
 
-- **L-BFGS** (`optax.lbfgs`, two-loop recursion over the last `memory` pairs, Nocedal & Wright
-  alg. 7.4) with optax's zoom line search (strong Wolfe conditions, N&W alg. 3.5/3.6). The value
-  and gradient the line search computed at the accepted point are kept in the optimizer state
-  and reused at the next step (`optax.value_and_grad_from_state`'s idea, with the point stored
-  beside them so that a point the safeguard moved is never given a stale gradient).
+- **L-BFGS** (optax's `scale_by_lbfgs`: the two-loop recursion over the last `memory` pairs,
+  Nocedal & Wright alg. 7.4) with a strong-Wolfe line search run from the host (`wolfe_search`,
+  N&W alg. 3.5/3.6). Every trial point is one call of the tuner's compiled value_and_grad, the
+  same program the first point's gradient comes from: a line search inside a jitted step (optax's
+  zoom search) holds the closed loop's value_and_grad twice, once in each branch of its
+  `lax.cond`, and XLA compiled that step for about 25 s on top of it. The value and gradient at
+  the accepted point are kept in the state and reused at the next step, with the point stored
+  beside them so that a point the safeguard moved is never given a stale gradient.
 - **Levenberg–Marquardt** on the cost's least-squares structure: the loss of `tuning.cost.loss`
   is exactly L(θ) = ‖r(θ)‖², with one residual per logged sample of every training flight and
   tracking-error component — flight i's late error e_t scaled by √(w_i J_i / (raw_i n_late)),
@@ -50,6 +53,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 from collections.abc import Callable
 from typing import NamedTuple
 
@@ -102,34 +106,92 @@ def value(theta, problems, obj: Objective, base):
 
 
 # ----------------------------------------------------------------------------- L-BFGS
+def _cubic_step(lo, hi):
+    """The minimiser of the cubic through (α, φ, φ') at both ends of the bracket (Nocedal &
+    Wright eq. 3.59), kept inside its middle 80 %; the midpoint where the cubic has none."""
+    (a0, f0, d0), (a1, f1, d1) = lo, hi
+    mid, w = 0.5 * (a0 + a1), abs(a1 - a0)
+    with np.errstate(all="ignore"):
+        t1 = d0 + d1 - 3.0 * (f0 - f1) / (a0 - a1)
+        disc = t1 * t1 - d0 * d1
+        t2 = math.copysign(math.sqrt(disc), a1 - a0) if disc >= 0 else math.nan
+        a = a1 - (a1 - a0) * (d1 + t2 - t1) / (d1 - d0 + 2.0 * t2)
+    if not math.isfinite(a):
+        return mid
+    return min(max(a, min(a0, a1) + 0.1 * w), max(a0, a1) - 0.1 * w)
+
+
+def wolfe_search(phi, f0: float, d0: float, alpha: float = 1.0, c1: float = 1e-4,
+                 c2: float = 0.9, max_evals: int = 16):
+    """A step length α > 0 along a descent direction (φ'(0) = d0 < 0) that meets the strong Wolfe
+    conditions φ(α) ≤ φ(0) + c1 α φ'(0) and |φ'(α)| ≤ c2 |φ'(0)|: steps from `alpha`, doubling,
+    until a bracket holds such a point, then zooms into it by safeguarded cubic interpolation
+    (Nocedal & Wright, alg. 3.5 and 3.6). `phi(α)` → (φ(α), φ'(α), payload), called at most
+    `max_evals` times; a non-finite φ counts as +∞ (the step is too long).
+    Returns (α, payload, evaluations): where no point met both conditions, the lowest point that
+    met the first; α = 0 and payload None where none did."""
+    seen = []  # (α, φ, payload) of the points with sufficient decrease
+
+    def evaluate(a):
+        f, d, payload = phi(a)
+        if not (math.isfinite(f) and math.isfinite(d)):
+            f, d = math.inf, math.nan
+        decrease = f <= f0 + c1 * a * d0
+        if decrease:
+            seen.append((a, f, payload))
+        return (a, f, d), decrease, abs(d) <= -c2 * d0, payload
+
+    n, lo, hi = 0, (0.0, f0, d0), None
+    if not d0 < 0:
+        return 0.0, None, n
+    a = alpha
+    while hi is None and n < max_evals:  # bracketing (alg. 3.5)
+        pt, decrease, curved, payload = evaluate(a)
+        n += 1
+        if not decrease or pt[1] >= lo[1]:
+            hi = pt
+        elif curved:
+            return a, payload, n
+        elif pt[2] >= 0:
+            lo, hi = pt, lo
+        else:
+            lo, a = pt, 2.0 * a
+    while hi is not None and n < max_evals:  # zoom (alg. 3.6): lo has the lower φ
+        pt, decrease, curved, payload = evaluate(_cubic_step(lo, hi))
+        n += 1
+        if not decrease or pt[1] >= lo[1]:
+            hi = pt
+        elif curved:
+            return pt[0], payload, n
+        else:
+            if pt[2] * (hi[0] - lo[0]) >= 0:
+                hi = lo
+            lo = pt
+    if not seen:
+        return 0.0, None, n
+    a, _, payload = min(seen, key=lambda s: s[1])
+    return a, payload, n
+
+
 class LbfgsState(NamedTuple):
-    inner: optax.OptState  # optax.lbfgs state; its zoom line search holds value and grad …
-    point: dict  # … at this θ
-    n_vg: jnp.ndarray  # () value_and_grad evaluations so far (line search included)
+    memory: optax.OptState  # optax.scale_by_lbfgs: the last `memory` (s, y) pairs
+    point: dict  # θ at which …
+    value: jnp.ndarray  # () … the loss and …
+    grad: dict  # … its gradient are known (from the last line search)
+    n_vg: jnp.ndarray  # () value_and_grad evaluations so far (line searches included)
+    n_ls: jnp.ndarray  # () those of the last line search
 
 
 @functools.cache
-def _lbfgs(memory: int, max_ls: int):
-    return optax.lbfgs(memory_size=memory,
-                       linesearch=optax.scale_by_zoom_linesearch(
-                           max_ls, initial_guess_strategy="one"))  # try the full step first
+def _direction_transform(memory: int):
+    return optax.chain(optax.scale_by_lbfgs(memory_size=memory), optax.scale(-1.0))
 
 
-@functools.partial(jax.jit, static_argnums=(6, 7, 8))
-def _lbfgs_step(state: LbfgsState, theta, value_at, grad_at, fresh, problems, obj: Objective,
-                memory: int, max_ls: int, base):
-    opt = _lbfgs(memory, max_ls)
-
-    def value_fn(th):
-        return obj.loss(th, problems, base)[0]
-
-    updates, inner = opt.update(grad_at, state.inner, theta, value=value_at, grad=grad_at,
-                                value_fn=value_fn)
-    ok = _finite(updates)  # never step on a NaN: stay, the safeguard sees the same point
-    updates = jax.tree.map(lambda u: jnp.where(ok, u, 0.0), updates)
-    n_ls = optax.tree.get(inner, "num_linesearch_steps")
-    n_vg = state.n_vg + fresh.astype(state.n_vg.dtype) + n_ls.astype(state.n_vg.dtype)
-    return updates, LbfgsState(inner, optax.apply_updates(theta, updates), n_vg)
+@functools.partial(jax.jit, static_argnums=3)
+def _direction(memory_state, grad, theta, memory: int):
+    """(p = −H ∇, slope ∇·p, the memory with the pair that ends at θ): the two-loop recursion."""
+    p, memory_state = _direction_transform(memory).update(grad, memory_state, theta)
+    return p, optax.tree.vdot(grad, p), memory_state
 
 
 def _at(theta, point) -> bool:
@@ -139,26 +201,41 @@ def _at(theta, point) -> bool:
 
 
 def lbfgs(obj: Objective, base, problems, vg=None, memory: int = 10, max_ls: int = 16) -> Method:
-    """L-BFGS with the zoom line search (at most `max_ls` value_and_grads per step). `vg`
-    (θ, problems → ((loss, aux), ∇)) gives the gradient where the state holds none for θ
+    """L-BFGS with a strong-Wolfe line search (`wolfe_search`, at most `max_ls` value_and_grads
+    per step, the full step tried first). `vg` (θ, problems → ((loss, aux), ∇)) is the one
+    compiled value_and_grad every evaluation calls, the line search's too, from the host
     (default: reverse mode; `optimize.make_method` passes the tuner's `make_value_and_grad`)."""
     vg = vg or (lambda theta, probs: _value_and_grad(theta, probs, obj, base))
 
     def init(theta):
-        # strong types throughout, as `_lbfgs_step` returns them (else its second call recompiles)
-        inner = jax.tree.map(lambda v: jax.lax.convert_element_type(v, v.dtype),
-                             _lbfgs(memory, max_ls).init(theta))
-        return LbfgsState(inner, theta, jnp.zeros((), jnp.int32))
+        z = jnp.zeros((), jnp.int32)
+        nowhere = jax.tree.map(lambda v: jnp.full_like(v, jnp.nan), theta)  # no θ equals it
+        mem = jax.tree.map(lambda v: jax.lax.convert_element_type(v, v.dtype),  # strong types,
+                           _direction_transform(memory).init(theta))  # as `_direction` returns
+        dtype = jax.tree.leaves(theta)[0].dtype
+        return LbfgsState(mem, nowhere, jnp.full((), jnp.nan, dtype), nowhere, z, z)
 
     def update(_, state, theta):
-        value_at = optax.tree.get(state.inner, "value")
-        fresh = not (_at(theta, state.point) and bool(jnp.isfinite(value_at)))
+        fresh = not (_at(theta, state.point) and bool(jnp.isfinite(state.value)))
         if fresh:
-            (value_at, _), grad_at = vg(theta, problems)
+            (value, _), grad = vg(theta, problems)
         else:
-            grad_at = optax.tree.get(state.inner, "grad")
-        return _lbfgs_step(state, theta, value_at, grad_at, jnp.asarray(fresh), problems, obj,
-                           memory, max_ls, base)
+            value, grad = state.value, state.grad
+        p, slope, mem = _direction(state.memory, grad, theta, memory)
+
+        def phi(alpha):
+            step = optax.tree.scale(alpha, p)
+            (v, _), g = vg(optax.apply_updates(theta, step), problems)
+            return float(v), float(optax.tree.vdot(g, p)), (step, v, g)
+
+        slope = float(slope) if _finite(p) else math.nan  # never step on a NaN: stay
+        alpha, found, n = wolfe_search(phi, float(value), slope, max_evals=max_ls)
+        if found is None:  # no descent found: stay; the safeguard sees the same point
+            found = (jax.tree.map(jnp.zeros_like, p), value, grad)
+        step, value, grad = found
+        n_vg = state.n_vg + int(fresh) + n
+        point = optax.apply_updates(theta, step)
+        return step, LbfgsState(mem, point, jnp.asarray(value), grad, n_vg, jnp.asarray(n))
 
     return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
 

@@ -145,8 +145,8 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--lr", type=float, default=0.05, help="learning rate (on log-gains)")
     p.add_argument("--optimizer", default="adam",
                    choices=sorted(OPTIMIZERS) + list(curvature.METHODS),
-                   help="optax first-order method (with --lr, --clip), or lbfgs (zoom line search) "
-                        "or lm (Levenberg-Marquardt): tuning.curvature")
+                   help="optax first-order method (with --lr, --clip), or lbfgs (strong-Wolfe "
+                        "line search) or lm (Levenberg-Marquardt): tuning.curvature")
     p.add_argument("--clip", type=float, default=1.0, help="gradient clipping (global norm)")
     p.add_argument("--regrow", type=float, default=1.0,
                    help="the safeguard multiplies the step length by this at each new best "
