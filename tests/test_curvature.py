@@ -1,4 +1,4 @@
-"""tuning.curvature: L-BFGS (strong-Wolfe line search) and Levenberg–Marquardt inside the tuner's safeguard.
+"""tuning.curvature: L-BFGS (strong-Wolfe search) and Levenberg–Marquardt inside the tuner's safeguard.
 
 Convex and Rosenbrock least squares with known minimisers check that each method converges to the
 minimum through `optimize.descent_step`; a short flight checks the residual form against

@@ -83,10 +83,11 @@ for name in sys.argv[2:]:
     meta = dict(step=0, history=[], best=None, scale=1.0)
     for _ in range(3):
         tree, meta = optimize.descent_step(tree, meta, method.vg, method.update, problems)
-    jitted = ({"value_and_grad": optimize._reverse.jitted, "update": method.update}
-              if name == "adam" else
-              {"value": curvature.value, "normal_equations": curvature.normal_equations,
-               "step": curvature._lm_step})
+    jitted = {"adam": {"value_and_grad": optimize._reverse.jitted, "update": method.update},
+              "lbfgs": {"value": curvature.value, "direction": curvature._direction,
+                        "value_and_grad": optimize._reverse.jitted},  # the line search's too
+              "lm": {"value": curvature.value, "normal_equations": curvature.normal_equations,
+                     "step": curvature._lm_step}}[name]
     compiled.update({f"{name} {k}": f for k, f in jitted.items()})
 if "lm" in sys.argv[2:]:  # the study's calls on the same flights, from a θ made on the host
     from experiments.study import cli as study, diagnostics, problem
@@ -99,7 +100,7 @@ print(json.dumps(dict(devices=len(tree[0]["k"].sharding.device_set), compiled=co
 """
 
 
-@pytest.mark.parametrize("devices, flights, methods, split", [(2, 2, ["adam", "lm"], 2),
+@pytest.mark.parametrize("devices, flights, methods, split", [(2, 2, ["adam", "lbfgs", "lm"], 2),
                                                               (4, 3, ["adam"], 3)])
 def test_each_step_program_compiles_once_on_the_devices_its_flights_use(devices, flights,
                                                                         methods, split):
@@ -112,4 +113,4 @@ def test_each_step_program_compiles_once_on_the_devices_its_flights_use(devices,
     out = json.loads(proc.stdout.strip().splitlines()[-1])
     assert out["devices"] == split  # θ is where the flights are
     assert out["compiled"] == {k: 1 for k in out["compiled"]}, out["compiled"]
-    assert len(out["compiled"]) == 2 + 3 * ("lm" in methods)
+    assert len(out["compiled"]) == 2 + 3 * ("lbfgs" in methods) + 3 * ("lm" in methods)

@@ -1,4 +1,4 @@
-"""Curvature-aware steps of the tuner: L-BFGS with a strong-Wolfe line search, and Levenberg–Marquardt.
+"""Curvature-aware steps of the tuner: L-BFGS (strong-Wolfe line search) and Levenberg–Marquardt.
 
 Both are `Method`s of `tuning.optimize.descent_step`, the safeguard every optimizer runs inside
 (a point worse than the best seen is refused, θ goes back and the step is halved). Each does its
