@@ -147,6 +147,12 @@ def test_wolfe_search_zooms_into_an_overshot_step_and_meets_both_conditions():
     assert a == pytest.approx(0.01, rel=1e-12) and evals == 3  # 1 → 0.1 → 0.01
 
 
+def test_cubic_step_bisects_where_the_cubic_has_no_minimiser():
+    """Equal slopes on a straight line: the cubic's formula divides 0 by 0."""
+    assert curvature._cubic_step((0.0, 0.0, -1.0), (1.0, -1.0, -1.0)) == 0.5
+    assert curvature._cubic_step((0.0, 1.0, -2.0), (1.0, np.inf, np.nan)) == 0.5  # φ = +∞
+
+
 def test_wolfe_search_never_steps_uphill():
     up = _line(lambda a: 1.0 + a, lambda a: 1.0)
     assert curvature.wolfe_search(up, 1.0, 1.0) == (0.0, None, 0)  # not a descent direction

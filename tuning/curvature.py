@@ -109,16 +109,15 @@ def value(theta, problems, obj: Objective, base):
 def _cubic_step(lo, hi):
     """The minimiser of the cubic through (α, φ, φ') at both ends of the bracket (Nocedal &
     Wright eq. 3.59), kept inside its middle 80 %; the midpoint where the cubic has none."""
-    (a0, f0, d0), (a1, f1, d1) = lo, hi
+    (a0, f0, d0), (a1, f1, d1) = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
     mid, w = 0.5 * (a0 + a1), abs(a1 - a0)
-    with np.errstate(all="ignore"):
+    with np.errstate(all="ignore"):  # 0/0 or ∞ − ∞: no cubic minimiser, bisect
         t1 = d0 + d1 - 3.0 * (f0 - f1) / (a0 - a1)
-        disc = t1 * t1 - d0 * d1
-        t2 = math.copysign(math.sqrt(disc), a1 - a0) if disc >= 0 else math.nan
+        t2 = np.sign(a1 - a0) * np.sqrt(t1 * t1 - d0 * d1)
         a = a1 - (a1 - a0) * (d1 + t2 - t1) / (d1 - d0 + 2.0 * t2)
-    if not math.isfinite(a):
-        return mid
-    return min(max(a, min(a0, a1) + 0.1 * w), max(a0, a1) - 0.1 * w)
+    if not np.isfinite(a):
+        return float(mid)
+    return float(min(max(a, min(a0, a1) + 0.1 * w), max(a0, a1) - 0.1 * w))
 
 
 def wolfe_search(phi, f0: float, d0: float, alpha: float = 1.0, c1: float = 1e-4,
