@@ -140,30 +140,20 @@ def wolfe_search(phi, f0: float, d0: float, alpha: float = 1.0, c1: float = 1e-4
             seen.append((a, f, payload))
         return (a, f, d), decrease, abs(d) <= -c2 * d0, payload
 
-    n, lo, hi = 0, (0.0, f0, d0), None
+    n, lo, hi = 0, (0.0, f0, d0), None  # hi: the bracket's other end, None while bracketing
     if not d0 < 0:
         return 0.0, None, n
-    a = alpha
-    while hi is None and n < max_evals:  # bracketing (alg. 3.5)
-        pt, decrease, curved, payload = evaluate(a)
-        n += 1
-        if not decrease or pt[1] >= lo[1]:
-            hi = pt
-        elif curved:
-            return a, payload, n
-        elif pt[2] >= 0:
-            lo, hi = pt, lo
-        else:
-            lo, a = pt, 2.0 * a
-    while hi is not None and n < max_evals:  # zoom (alg. 3.6): lo has the lower φ
-        pt, decrease, curved, payload = evaluate(_cubic_step(lo, hi))
+    while n < max_evals:
+        # bracketing (alg. 3.5): `alpha`, then doubling; zoom (alg. 3.6) once bracketed
+        pt, decrease, curved, payload = evaluate(_cubic_step(lo, hi) if hi else
+                                                 2.0 * lo[0] or alpha)
         n += 1
         if not decrease or pt[1] >= lo[1]:
             hi = pt
         elif curved:
             return pt[0], payload, n
-        else:
-            if pt[2] * (hi[0] - lo[0]) >= 0:
+        else:  # pt is the new lo; the old one bounds the bracket where φ rises towards it
+            if pt[2] * (hi[0] - lo[0] if hi else 1.0) >= 0:
                 hi = lo
             lo = pt
     if not seen:
@@ -224,16 +214,16 @@ def lbfgs(obj: Objective, base, problems, vg=None, memory: int = 10, max_ls: int
 
         def phi(alpha):
             step = optax.tree.scale(alpha, p)
-            (v, _), g = vg(optax.apply_updates(theta, step), problems)
-            return float(v), float(optax.tree.vdot(g, p)), (step, v, g)
+            point = optax.apply_updates(theta, step)
+            (v, _), g = vg(point, problems)
+            return float(v), float(optax.tree.vdot(g, p)), (step, point, v, g)
 
         slope = float(slope) if _finite(p) else math.nan  # never step on a NaN: stay
         alpha, found, n = wolfe_search(phi, float(value), slope, max_evals=max_ls)
         if found is None:  # no descent found: stay; the safeguard sees the same point
-            found = (jax.tree.map(jnp.zeros_like, p), value, grad)
-        step, value, grad = found
+            found = (jax.tree.map(jnp.zeros_like, p), theta, value, grad)
+        step, point, value, grad = found
         n_vg = state.n_vg + int(fresh) + n
-        point = optax.apply_updates(theta, step)
         return step, LbfgsState(mem, point, jnp.asarray(value), grad, n_vg, jnp.asarray(n))
 
     return Method(init, lambda theta, probs: value(theta, probs, obj, base), update)
