@@ -160,6 +160,12 @@ def test_wolfe_search_never_steps_uphill():
     assert curvature.wolfe_search(up, 1.0, -1.0, max_evals=5) == (0.0, None, 5)
 
 
+def test_wolfe_search_without_a_wolfe_point_returns_the_lowest_point_it_saw():
+    """φ = −α never flattens (|φ'| = 1 > c2): four trials 1, 2, 4, 8 all descend; 8 is lowest."""
+    assert curvature.wolfe_search(_line(lambda a: -a, lambda a: -1.0), 0.0, -1.0,
+                                  max_evals=4) == (8.0, 8.0, 4)
+
+
 def test_lbfgs_evaluates_through_its_one_value_and_grad():
     """Every value_and_grad of an L-BFGS run, the line search's included, is a call of the
     given `vg` (the tuner's one compiled program): the calls equal the state's count."""

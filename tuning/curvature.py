@@ -199,8 +199,7 @@ def lbfgs(obj: Objective, base, problems, vg=None, memory: int = 10, max_ls: int
     def init(theta):
         z = jnp.zeros((), jnp.int32)
         nowhere = jax.tree.map(lambda v: jnp.full_like(v, jnp.nan), theta)  # no θ equals it
-        mem = jax.tree.map(lambda v: jax.lax.convert_element_type(v, v.dtype),  # strong types,
-                           _direction_transform(memory).init(theta))  # as `_direction` returns
+        mem = _direction_transform(memory).init(theta)  # strongly typed, as `_direction` returns
         dtype = jax.tree.leaves(theta)[0].dtype
         return LbfgsState(mem, nowhere, jnp.full((), jnp.nan, dtype), nowhere, z, z)
 
