@@ -12,7 +12,7 @@ import yaml
 
 from dobjax import metrics, scenarios
 from dobjax.params import paper_gains
-from tuning import gate, montecarlo, optimize, training, uncertainty
+from tuning import cost, gate, montecarlo, optimize, training, uncertainty
 from tuning.flight_metrics import CHATTER_COLS
 from tuning.gains_io import load_gains
 
@@ -52,6 +52,71 @@ def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch):
     assert [h["loss"] for h in _history(tmp_path / "a.yaml")] == \
         [h["loss"] for h in _history(tmp_path / "b.yaml")]
     assert not np.array_equal(a.k, paper_gains().k)  # it did move
+
+
+def test_monitor_flights_pick_the_result_and_resume_bit_for_bit(tmp_path, monkeypatch):
+    """`--monitor 2`: every accepted step's point is flown on monitor flights 3·2^29 + i, whose
+    recorded loss is `cost.loss` there (computed here without the tuner's program); the gains
+    written are the accepted point of lowest monitor loss; an interrupted run resumed from its
+    checkpoint gives the same gains and the same monitor losses."""
+    argv = lambda out, *x: _argv(out, 4, "--monitor", "2", *x)  # noqa: E731
+    rc = optimize.main(argv(tmp_path / "a.yaml"))
+    fname = {0: "{}.yaml", 1: "{}.rejected.yaml"}[rc]  # the gate's verdict on 4 flights: either
+    hist = _history(tmp_path / "a.yaml")
+    accepted = [h for h in hist if h["accepted"]]
+    assert len(accepted) >= 2 and all("monitor_loss" not in h for h in hist if not h["accepted"])
+
+    args = optimize.parse_args(argv(tmp_path / "x.yaml"))
+    scen, cc, cfgs, _, paper, base = optimize.setup(args)
+    cfg, nominal, spec, settle = scen["scenario1"]
+    mon = (training.problem(cfg, cc, nominal, spec, settle, 0, 2, paper,
+                            start=training.MONITOR_OFFSET),)
+    on_monitor = jax.jit(lambda th: cost.loss(cfgs, cc, mon, optimize.to_gains(th, base))[0])
+    for h in accepted:
+        want = float(on_monitor({k: np.asarray(v) for k, v in h["theta"].items()}))
+        assert h["monitor_loss"] == pytest.approx(want, rel=1e-9)
+        assert h["monitor_loss"] != pytest.approx(h["loss"], rel=1e-6)  # other flights
+    pick = min(accepted, key=lambda h: h["monitor_loss"])
+    written = load_gains(tmp_path / fname.format("a"))
+    picked = optimize.to_gains({k: np.asarray(v) for k, v in pick["theta"].items()}, base)
+    for name in ("k", "l", "Ld", "eps", "a"):
+        np.testing.assert_allclose(np.asarray(getattr(written, name)),
+                                   np.asarray(getattr(picked, name)), rtol=1e-15)
+    prov = yaml.safe_load((tmp_path / fname.format("a")).read_text())["provenance"]
+    assert prov["best_step"] == pick["step"] and prov["monitor_loss_best"] == pick["monitor_loss"]
+    assert prov["monitor_flights"] == [training.MONITOR_OFFSET, training.MONITOR_OFFSET + 2]
+
+    real_save = optimize.save_checkpoint
+
+    def save_then_die(*a, **k):
+        real_save(*a, **k)
+        raise KeyboardInterrupt  # killed right after the checkpoint at step 2
+
+    monkeypatch.setattr(optimize, "save_checkpoint", save_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        optimize.main(argv(tmp_path / "b.yaml"))
+    monkeypatch.setattr(optimize, "save_checkpoint", real_save)
+    assert optimize.main(argv(tmp_path / "b.yaml", "--resume")) == rc
+    b = load_gains(tmp_path / fname.format("b"))
+    for name in written._fields:
+        np.testing.assert_array_equal(np.asarray(getattr(written, name)),
+                                      np.asarray(getattr(b, name)))
+    assert [h.get("monitor_loss") for h in hist] == \
+        [h.get("monitor_loss") for h in _history(tmp_path / "b.yaml")]
+
+
+def test_monitor_training_and_validation_flights_are_disjoint():
+    """Monitor flights 3·2^29 + i, training flights 2^30 + i, validation flights 0…N−1: no
+    turbulence key in common (and --seeds, --monitor ≤ 2^29 keep the index ranges apart)."""
+    cfg, nominal, spec, _ = training.scenario_spec(
+        "scenario1", dict(uncertainty.load_spec(uncertainty.DEFAULT_SPEC)), 2.0, 1e-3, 1.0)
+    raw = lambda k: {tuple(np.asarray(jax.random.key_data(x)).ravel()) for x in k}  # noqa: E731
+    keys = [raw(training.draw_flights(spec, 0, start, 64, nominal)[1])
+            for start in (0, training.TRAIN_OFFSET, training.MONITOR_OFFSET)]
+    assert all(len(k) == 64 for k in keys)
+    assert not (keys[0] & keys[1] or keys[0] & keys[2] or keys[1] & keys[2])
+    assert training.TRAIN_OFFSET + training.MAX_FLIGHTS == training.MONITOR_OFFSET
+    assert training.MONITOR_OFFSET + training.MAX_FLIGHTS <= 2**31 - 1 + 1  # int32 flight index
 
 
 def test_resume_refuses_a_different_run(tmp_path):

@@ -137,6 +137,10 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--seeds", type=int, default=8, help="training flights per scenario")
     p.add_argument("--validate", type=int, default=512,
                    help="validation flights per scenario and law (disjoint from training)")
+    p.add_argument("--monitor", type=int, default=0,
+                   help="monitor flights per scenario, disjoint from training and validation: "
+                        "the result is the accepted step of lowest loss on them (an early stop); "
+                        "0: the step of lowest training loss")
     p.add_argument("--seed", type=int, default=0, help="base seed of the sweep's seed scheme")
     p.add_argument("--horizon", type=float, default=25.0, help="flight length [s]")
     p.add_argument("--settle", type=float, default=10.0, help="start of the late window [s]")
@@ -226,6 +230,12 @@ def check_args(args) -> None:
                              f"{getattr(args, name)}")
     if args.seed < 0:
         raise ValueError(f"--seed must be non-negative, got {args.seed}")
+    if args.monitor < 0:
+        raise ValueError(f"--monitor must be non-negative, got {args.monitor}")
+    for name in ("seeds", "monitor"):
+        if getattr(args, name) > training.MAX_FLIGHTS:
+            raise ValueError(f"{flag(name)} must be at most {training.MAX_FLIGHTS}, got "
+                             f"{getattr(args, name)}")
     if args.validate >= training.TRAIN_OFFSET:
         raise ValueError(f"--validate must be below {training.TRAIN_OFFSET} (training flights "
                          f"start there)")
@@ -282,7 +292,7 @@ RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "ho
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
-            "law", "mode")
+            "law", "mode", "monitor")
 
 
 def run_id(args) -> dict:
@@ -321,6 +331,16 @@ def setup(args):
     return scen, cc, cfgs, problems, paper, base
 
 
+def monitor_problems(args, scen, cc, paper) -> tuple:
+    """The `--monitor` flights of each trained scenario (flights `training.MONITOR_OFFSET` + i),
+    as `setup`'s training problems; () without `--monitor`."""
+    if not args.monitor:
+        return ()
+    return tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, args.monitor, paper,
+                                  start=training.MONITOR_OFFSET)
+                 for cfg, nominal, spec, settle in (scen[name] for name in args.scenario))
+
+
 def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
     """The optimizer `descent_step` runs: a curvature method of `tuning.curvature` (`lbfgs`, `lm`),
     or an optax first-order one (after gradient clipping) on `make_value_and_grad`."""
@@ -339,13 +359,16 @@ def start(method: curvature.Method, theta, flights: int) -> tuple:
     return whole_on((theta, method.init(theta), theta), flights)
 
 
-def tune(args, cfgs, cc, problems, base):
-    """The safeguarded descent; returns (best θ, history, wall time [s])."""
+def tune(args, cfgs, cc, problems, base, monitor=()):
+    """The safeguarded descent; returns (θ, meta, wall time [s]): the best point, or with
+    `monitor` problems the accepted point of lowest loss on them (`meta["early"]`, an early stop:
+    each accepted step's point is also flown on the monitor flights, `monitor_loss` in its
+    history entry)."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     method = make_method(args, cfgs, cc, base, problems)
     tree = start(method, to_theta(base, args.tune_filters, args.tune_lead), args.seeds)
-    meta = dict(step=0, history=[], best=None, scale=1.0, run=run_id(args))
+    meta = dict(step=0, history=[], best=None, early=None, scale=1.0, run=run_id(args))
     if args.resume:
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
         tree = whole_on(tree, args.seeds)
@@ -357,15 +380,36 @@ def tune(args, cfgs, cc, problems, base):
                desc="tuning", disable=args.no_progress, file=sys.stderr)
     t0 = time.perf_counter()
     for step in bar:
+        theta = tree[0]
         tree, meta = descent_step(tree, meta, vg, update, problems, args.regrow)
         h = meta["history"][-1]
+        if monitor and h["accepted"]:
+            h["monitor_loss"] = monitor_loss(theta, monitor, cfgs, cc, base)
+            if meta["early"] is None or h["monitor_loss"] < meta["early"]["loss"]:
+                meta["early"] = dict(loss=h["monitor_loss"], step=h["step"])
         bar.set_postfix(loss=f"{h['loss']:.4g}", obj=f"{h['objective']:.4g}",
                         pen=f"{h['penalty']:.2g}", div=h["n_diverged"],
                         scale=f"{meta['scale']:.2g}")
         meta["step"] = step + 1
         if (step + 1) % args.checkpoint_every == 0 or step + 1 == args.steps:
             save_checkpoint(ckpt, tree, meta)
-    return tree[2], meta, time.perf_counter() - t0
+    if not monitor:
+        return tree[2], meta, time.perf_counter() - t0
+    chosen = meta["history"][meta["early"]["step"]]["theta"]
+    theta = jax.tree.map(lambda like, v: jnp.asarray(v, like.dtype), tree[0], chosen)
+    return theta, meta, time.perf_counter() - t0
+
+
+def monitor_loss(theta, monitor, cfgs, cc, base) -> float:
+    """The training loss (`cost.loss`) of θ on the monitor flights: a forward pass."""
+    host = jax.tree.map(np.asarray, theta)  # off the training flights' devices
+    return float(curvature.value(host, monitor, curvature.Objective(cfgs, cc, to_gains),
+                                 base)[0][0])
+
+
+def chosen_step(meta) -> dict:
+    """{loss, step} of the point the run returns: the early stop's, else the best one."""
+    return meta["early"] or meta["best"]
 
 
 def validation(args, scen, paper, tuned, cc):
@@ -386,13 +430,17 @@ def validation(args, scen, paper, tuned, cc):
 def main(argv=None) -> int:
     args = parse_args(argv)
     scen, cc, cfgs, problems, paper, base = setup(args)
-    theta, meta, wall = tune(args, cfgs, cc, problems, base)
+    monitor = monitor_problems(args, scen, cc, paper)
+    theta, meta, wall = tune(args, cfgs, cc, problems, base, monitor)
     out = Path(args.out)
     if args.history:
         write_atomic(args.history, json.dumps(meta["history"], indent=1))
-    if meta["best"]["step"] == 0 and meta["step"] > 1:
-        print(f"error: every step was rejected or worse than the start (best loss "
-              f"{meta['best']['loss']:.5g} at step 0); nothing written", file=sys.stderr)
+    chosen = chosen_step(meta)
+    if chosen["step"] == 0 and meta["step"] > 1:
+        what = "no step beat the start on the monitor flights" if monitor else \
+            "every step was rejected or worse than the start"
+        print(f"error: {what} (best loss {chosen['loss']:.5g} at step 0); nothing written",
+              file=sys.stderr)
         return 1
     tuned = jax.tree.map(np.asarray, to_gains(theta, base))
     report, checks = validation(args, scen, paper, tuned, cc)
@@ -404,13 +452,15 @@ def main(argv=None) -> int:
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}  {name}: {detail}")
     passed = all(ok for _, ok, _ in checks)
-    h0, hb = meta["history"][0], meta["history"][meta["best"]["step"]]
+    h0, hb = meta["history"][0], meta["history"][chosen["step"]]
     provenance = dict(
         run_id(args), validate=args.validate,
         gate_scenario=list(args.gate_scenario),
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
-        validation_flights=[0, args.validate], steps=meta["step"], best_step=meta["best"]["step"],
+        validation_flights=[0, args.validate], steps=meta["step"], best_step=chosen["step"],
         loss_start=h0["loss"], loss_best=hb["loss"],
+        monitor_flights=[training.MONITOR_OFFSET, training.MONITOR_OFFSET + args.monitor],
+        monitor_loss_start=h0.get("monitor_loss"), monitor_loss_best=hb.get("monitor_loss"),
         airframe=airframe.provenance(args.airframe) if args.airframe else None,
         uncertainty={n: uncertainty.spec_dict(s) for n, (_, _, s, _) in scen.items()},
         late_window_s={n: w for n, (_, _, _, w) in scen.items()},

@@ -4,6 +4,7 @@ Training flight i of a scenario is flight `TRAIN_OFFSET + i` of the sweep's seed
 (`tuning.montecarlo.flight_inputs`: plant drawn from the uncertainty spec, turbulence key), the
 validation flights are flights 0 … N−1 of the same scheme: disjoint from training, and
 `python -m tuning.sweep --seed S --seeds N` (same spec, horizon, scenario) re-flies them exactly.
+Monitor flights (`--monitor`, an early stop) are flights `MONITOR_OFFSET + i`, disjoint from both.
 
 The draws are fixed for the whole run (common random numbers): every step is judged on the same
 flights, so the safeguard's "worse than the best point" is a statement about the gains, not about
@@ -26,6 +27,8 @@ from tuning import cost, programs, uncertainty
 from tuning.montecarlo import flight_inputs
 
 TRAIN_OFFSET = 1 << 30  # training flights are sweep flights TRAIN_OFFSET + i: disjoint from 0…N−1
+MONITOR_OFFSET = 3 << 29  # monitor flights (`--monitor`) MONITOR_OFFSET + i: disjoint from both
+MAX_FLIGHTS = MONITOR_OFFSET - TRAIN_OFFSET  # training or monitor flights per scenario, at most
 ONSET_SPAN = 0.7  # the failure starts within the first 70 % of the late window
 
 
