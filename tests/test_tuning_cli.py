@@ -30,21 +30,27 @@ def _history(out):
     return json.loads(Path(str(out) + ".history.json").read_text())
 
 
-def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch):
-    assert optimize.main(_argv(tmp_path / "a.yaml", 4)) == 0
-
+def _interrupt_then_resume(argv, monkeypatch) -> int:
+    """Run the tuner with `argv`, kill it right after its first checkpoint (step 2), check that
+    nothing was written, then resume it; the resumed run's exit status."""
     real_save = optimize.save_checkpoint
 
     def save_then_die(*args, **kwargs):
         real_save(*args, **kwargs)
-        raise KeyboardInterrupt  # killed right after the checkpoint at step 2
+        raise KeyboardInterrupt
 
     monkeypatch.setattr(optimize, "save_checkpoint", save_then_die)
     with pytest.raises(KeyboardInterrupt):
-        optimize.main(_argv(tmp_path / "b.yaml", 4))
-    assert not (tmp_path / "b.yaml").exists()
+        optimize.main(argv)
+    out = Path(argv[argv.index("--out") + 1])
+    assert not out.exists() and not out.with_name(out.stem + ".rejected.yaml").exists()
     monkeypatch.setattr(optimize, "save_checkpoint", real_save)
-    assert optimize.main(_argv(tmp_path / "b.yaml", 4, "--resume")) == 0
+    return optimize.main(argv + ["--resume"])
+
+
+def test_resume_after_interruption_gives_same_gains(tmp_path, monkeypatch):
+    assert optimize.main(_argv(tmp_path / "a.yaml", 4)) == 0
+    assert _interrupt_then_resume(_argv(tmp_path / "b.yaml", 4), monkeypatch) == 0
 
     a, b = load_gains(tmp_path / "a.yaml"), load_gains(tmp_path / "b.yaml")
     for name in a._fields:
@@ -86,17 +92,7 @@ def test_monitor_flights_pick_the_result_and_resume_bit_for_bit(tmp_path, monkey
     assert prov["best_step"] == pick["step"] and prov["monitor_loss_best"] == pick["monitor_loss"]
     assert prov["monitor_flights"] == [training.MONITOR_OFFSET, training.MONITOR_OFFSET + 2]
 
-    real_save = optimize.save_checkpoint
-
-    def save_then_die(*a, **k):
-        real_save(*a, **k)
-        raise KeyboardInterrupt  # killed right after the checkpoint at step 2
-
-    monkeypatch.setattr(optimize, "save_checkpoint", save_then_die)
-    with pytest.raises(KeyboardInterrupt):
-        optimize.main(argv(tmp_path / "b.yaml"))
-    monkeypatch.setattr(optimize, "save_checkpoint", real_save)
-    assert optimize.main(argv(tmp_path / "b.yaml", "--resume")) == rc
+    assert _interrupt_then_resume(argv(tmp_path / "b.yaml"), monkeypatch) == rc
     b = load_gains(tmp_path / fname.format("b"))
     for name in written._fields:
         np.testing.assert_array_equal(np.asarray(getattr(written, name)),
