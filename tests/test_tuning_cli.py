@@ -112,7 +112,7 @@ def test_monitor_training_and_validation_flights_are_disjoint():
     assert all(len(k) == 64 for k in keys)
     assert not (keys[0] & keys[1] or keys[0] & keys[2] or keys[1] & keys[2])
     assert training.TRAIN_OFFSET + training.MAX_FLIGHTS == training.MONITOR_OFFSET
-    assert training.MONITOR_OFFSET + training.MAX_FLIGHTS <= 2**31 - 1 + 1  # int32 flight index
+    assert training.MONITOR_OFFSET + training.MAX_FLIGHTS - 1 <= np.iinfo(np.int32).max  # last index
 
 
 def test_resume_refuses_a_different_run(tmp_path):

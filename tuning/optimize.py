@@ -324,21 +324,22 @@ def setup(args):
     base = resolve_gains(args.init, paper)
     for cfg, nominal, _, _ in scen.values():
         validate(cfg, nominal, base)
-    trained = [scen[name] for name in args.scenario]
-    problems = tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, args.seeds,
-                                      paper) for cfg, nominal, spec, settle in trained)
-    cfgs = tuple(cfg for cfg, _, _, _ in trained)
+    problems = _problems(args, scen, cc, paper, args.seeds, training.TRAIN_OFFSET)
+    cfgs = tuple(scen[name][0] for name in args.scenario)
     return scen, cc, cfgs, problems, paper, base
 
 
-def monitor_problems(args, scen, cc, paper) -> tuple:
-    """The `--monitor` flights of each trained scenario (flights `training.MONITOR_OFFSET` + i),
-    as `setup`'s training problems; () without `--monitor`."""
-    if not args.monitor:
-        return ()
-    return tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, args.monitor, paper,
-                                  start=training.MONITOR_OFFSET)
+def _problems(args, scen, cc, paper, count: int, start: int) -> tuple:
+    """Flights start … start + count − 1 of each trained scenario, one `cost.Problem` each."""
+    return tuple(training.problem(cfg, cc, nominal, spec, settle, args.seed, count, paper, start)
                  for cfg, nominal, spec, settle in (scen[name] for name in args.scenario))
+
+
+def monitor_problems(args, scen, cc, paper) -> tuple:
+    """The `--monitor` flights of each trained scenario (flights `training.MONITOR_OFFSET` + i);
+    () without `--monitor`."""
+    return _problems(args, scen, cc, paper, args.monitor, training.MONITOR_OFFSET) \
+        if args.monitor else ()
 
 
 def make_method(args, cfgs, cc, base, problems) -> curvature.Method:
