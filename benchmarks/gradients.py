@@ -13,10 +13,11 @@ compiled again, so XLA's part is read from that cache), then "kept": through
 `tuning.programs.cached_jit`, as the tuner's value_and_grad is, which also keeps the traced
 program on disk; after one export the time is that of a second run of the same command (load the
 program, lower the call to it, XLA from the cache). Run time is the best of `--repeat` calls of
-the compiled program; the value_and_grad figures are also given as a ratio to the forward pass of
-the same size in this run. `--no-checkpoint` adds value_and_grad with `Config.checkpoint` off (the
-reverse pass stores every step instead of recomputing each logged block): what checkpointing costs
-or saves at each size. `--forward-mode` adds value_and_grad in forward mode (`jax.jacfwd`, one
+the compiled program, the programs of one size called in turn (forward, value_and_grad, forward,
+…), so that the shared machine's slow phases fall on both alike; the value_and_grad figures are
+also given as a ratio to the forward pass of the same size in this run. `--no-checkpoint` adds
+value_and_grad with `Config.checkpoint` off (the reverse pass stores every step instead of
+recomputing each logged block): what checkpointing costs or saves at each size. `--forward-mode` adds value_and_grad in forward mode (`jax.jacfwd`, one
 tangent per gain: what the tuner's `--mode forward` does). Memory is XLA's analysis of the
 compiled program (arguments + outputs + temporaries: the peak it allocates); the `--memory` sizes
 are compiled, not run.
@@ -115,12 +116,15 @@ def build(fn, *args) -> Program:
     return Program(t1 - t0, t2 - t1, t3 - t2, t5 - t4, peak, exe)
 
 
-def best_time(exe, *args, repeat: int) -> float:
-    best = float("inf")
+def best_times(exes, *args, repeat: int) -> list[float]:
+    """Best of `repeat` calls of each compiled program, called in turn (one call of each per
+    round), so that a slow phase of the shared machine falls on every program alike."""
+    best = [float("inf")] * len(exes)
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        jax.block_until_ready(exe(*args))
-        best = min(best, time.perf_counter() - t0)
+        for i, exe in enumerate(exes):
+            t0 = time.perf_counter()
+            jax.block_until_ready(exe(*args))
+            best[i] = min(best[i], time.perf_counter() - t0)
     return best
 
 
@@ -167,11 +171,10 @@ def block_costs(batch: int, blocks: int, repeat: int) -> tuple[float, float, flo
     """Seconds per logged block over `batch` flights: forward, vjp with each stage's
     intermediates stored, vjp with them recomputed; best of `repeat` scans of `blocks` blocks."""
     programs, args = block_programs(batch, blocks)
-    times = []
-    for exe in (jax.jit(fn).lower(*args).compile() for fn in programs.values()):
+    exes = [jax.jit(fn).lower(*args).compile() for fn in programs.values()]
+    for exe in exes:
         jax.block_until_ready(exe(*args))
-        times.append(best_time(exe, *args, repeat=repeat) / blocks)
-    return tuple(times)
+    return tuple(t / blocks for t in best_times(exes, *args, repeat=repeat))
 
 
 NOT_KERNELS = {"parameter", "get-tuple-element", "tuple", "constant", "bitcast"}
@@ -262,27 +265,22 @@ def main(argv=None) -> None:
         say("scenario 1, tanh, float32; times in seconds: lower = trace + autodiff, compile = "
             "XLA (cold cache), warm = both again from the persistent cache, kept = the traced "
             "program kept too (tuning.programs: load + compile); run = best of "
-            f"{args.repeat}; x fwd = run / forward run of the same size")
+            f"{args.repeat}, called in turn; x fwd = run / forward run of the same size")
         say(HEADER)
     from dobjax import paper_gains
 
     gains = jax.tree.map(jnp.asarray, paper_gains())
     for horizon, seeds in sizes:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
-        fwd = build(loss, gains, keys, horizon, True)
-        t_fwd = best_time(fwd.exe, gains, keys, repeat=args.repeat)
-        say(line(horizon, seeds, "forward", fwd, t_fwd, t_fwd))
-        vg = build(loss_and_grad, gains, keys, horizon, True)
-        t_vg = best_time(vg.exe, gains, keys, repeat=args.repeat)
-        say(line(horizon, seeds, "value_and_grad", vg, t_vg, t_fwd))
+        built = {"forward": build(loss, gains, keys, horizon, True),
+                 "value_and_grad": build(loss_and_grad, gains, keys, horizon, True)}
         if args.no_checkpoint:
-            nc = build(loss_and_grad, gains, keys, horizon, False)
-            t_nc = best_time(nc.exe, gains, keys, repeat=args.repeat)
-            say(line(horizon, seeds, "v&g no ckpt", nc, t_nc, t_fwd))
+            built["v&g no ckpt"] = build(loss_and_grad, gains, keys, horizon, False)
         if args.forward_mode:
-            fm = build(loss_and_grad_forward, gains, keys, horizon, True)
-            t_fm = best_time(fm.exe, gains, keys, repeat=args.repeat)
-            say(line(horizon, seeds, "v&g jacfwd", fm, t_fm, t_fwd))
+            built["v&g jacfwd"] = build(loss_and_grad_forward, gains, keys, horizon, True)
+        runs = best_times([p.exe for p in built.values()], gains, keys, repeat=args.repeat)
+        for (name, p), run in zip(built.items(), runs, strict=True):
+            say(line(horizon, seeds, name, p, run, runs[0]))
     for horizon, seeds in memory:
         keys = jax.random.split(jax.random.PRNGKey(0), seeds)
         say(line(horizon, seeds, "value_and_grad", build(loss_and_grad, gains, keys, horizon,
