@@ -7,8 +7,9 @@ docs/corrections.md are applied (§2, §3): eqs (45) and (63) use the filter *ra
 The baseline of ref. [32] (docs/corrections.md §10) is the same law with no discontinuous terms
 and no reference prefilters H1, H5: the set-point enters directly with zero derivative.
 
-Beyond the paper, the law's output U_d passes through the actuator lead (`lead`, docs/lead.md):
-with `Gains.lead` = 1, its default, U = U_d exactly.
+Beyond the paper, the law's output U_d passes through the actuator lead (`lead`, docs/lead.md),
+and eq (56)'s cross term g2ᵀ z22 is weighted by `Gains.cross` (docs/cross.md): with both at 1,
+their defaults, the law is the paper's exactly.
 """
 
 from __future__ import annotations
@@ -118,7 +119,8 @@ def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     z31 = y[2] - t["w"]  # (51)
     z22 = z21 - w21
     A = mm(t["dw"], t["g3"])  # ∂w/∂x3 · g3
-    v3 = solve2(A, dy[2] + mtv(g2, z22) - mv(t["dw"], t["f3"]) + k3 * z31)  # (56)
+    v3 = solve2(A, dy[2] + gains.cross * mtv(g2, z22) - mv(t["dw"], t["f3"])
+                + k3 * z31)  # (56), the cross term weighted (docs/cross.md)
     dw12 = -k1 * w12 + w21
     dw21 = -k2 * w21 - w12 + mv(g2, v2 - y[2]) - l2 * sgn(z21) + l2 * sgn(z22)
     z41 = y[3] - x4  # (58)

@@ -61,9 +61,12 @@ class Params(NamedTuple):
 class Gains(NamedTuple):
     """Controller and observer gains (Table 4). `l = (l2, l4, l6)`, `Ld` the diagonal of L_d.
 
-    `lead` is not in the paper: the ratio L of the actuator lead (`controller.lead`,
-    docs/lead.md), which makes motors with the model's lag pole p̂ act L times faster. 1, the
-    default, is the paper's law exactly.
+    `lead` and `cross` are not in the paper. `lead` is the ratio L of the actuator lead
+    (`controller.lead`, docs/lead.md), which makes motors with the model's lag pole p̂ act L
+    times faster. `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which
+    cancels the coupling g2 z31 of eq (53) in V̇3 (eq 57) when c = 1; it carries the velocity
+    error, sensor noise included, into the attitude-rate command unfiltered (docs/cross.md).
+    Their defaults, 1, are the paper's law exactly.
     """
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
@@ -72,6 +75,7 @@ class Gains(NamedTuple):
     a: jnp.ndarray  # (6, 2) command filters H1..H6: rows (a_i0, a_i1)
     eps: float  # width of sat / tanh [same units as the error it acts on]
     lead: float = 1.0  # actuator lead ratio L [-]; 1: none (the paper)
+    cross: float = 1.0  # weight c of eq (56)'s cross term g2ᵀ z22 [-]; 1: the paper
 
 
 def paper_gains() -> Gains:
@@ -218,7 +222,10 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
     return arr
 
 
-GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": ()}
+GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (),
+               "cross": ()}
+
+NON_NEGATIVE = ("l", "cross")  # may be 0: no discontinuous term, no cross term
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:
@@ -228,7 +235,7 @@ def check_gains(gains: Gains, where: str = "gains") -> None:
         arr = _leaf(getattr(gains, name), f"{where}.{name}", shape)
         if arr is None:  # traced: shape checked only
             continue
-        bad = arr < 0 if name == "l" else arr <= 0
+        bad = arr < 0 if name in NON_NEGATIVE else arr <= 0
         if np.any(bad):
-            sign = "non-negative" if name == "l" else "positive"
+            sign = "non-negative" if name in NON_NEGATIVE else "positive"
             raise ValueError(f"{where}.{name} must be {sign}, got {arr.tolist()}")

@@ -45,7 +45,7 @@ SETTLE = 10.0  # late window [s], as the sweep's
 def scaled(g: Gains, field: str, index, f: float) -> Gains:
     """`g` with `field`[index] scaled by f; for the filters ("a", rows) each row's ω_n (a → (f² a₀,
     f a₁): same damping)."""
-    if field in ("eps", "lead"):
+    if field in ("eps", "lead", "cross"):
         return g._replace(**{field: getattr(g, field) * f})
     v = np.array(getattr(g, field), dtype=float)
     v[index] *= (f * f, f) if field == "a" else f
@@ -57,7 +57,7 @@ def variants(g: Gains, f: float) -> dict:
     which = ([(f"k{i + 1}", "k", i) for i in range(6)]
              + [(f"l{2 * i + 2}", "l", i) for i in range(3)]  # l2, l4, l6 of eqs 49, 65, 80
              + [(f"Ld{i + 1}", "Ld", i) for i in range(6)]
-             + [("eps", "eps", None), ("lead", "lead", None)]
+             + [("eps", "eps", None), ("lead", "lead", None), ("cross", "cross", None)]
              + [(f"H{i + 1} w_n", "a", slice(i, i + 1)) for i in range(6)]
              + [("H2-H4 w_n", "a", slice(1, 4))])
     return {"paper": None, "as given": g} | {f"{n} x{f:g}": scaled(g, field, idx, f)

@@ -245,7 +245,7 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[1:4], a0[1:4] * [4.0, 2.0])
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
     assert v["l4 x2"].l[1] == 2 * g.l[1] and v["eps x2"].eps == 2 * g.eps
-    assert v["lead x2"].lead == 2.0
+    assert v["lead x2"].lead == 2.0 and v["cross x2"].cross == 2.0
     for name, changed in v.items():
         if changed is None or name == "as given":
             continue

@@ -14,7 +14,7 @@ from tuning.gains_io import GainsError, load_gains, save_gains
 def _odd_gains():
     g = paper_gains()
     return g._replace(k=np.array([1 / 3, 6.1, np.pi, 20.0, 1e-7, 2.0]), eps=0.1 + 0.2,
-                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.e / 2)
+                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.e / 2, cross=1 / 3)
 
 
 def test_round_trip_is_exact(tmp_path):
@@ -72,15 +72,19 @@ BAD = {
     "zero_Ld": (yaml.safe_dump(_good_doc() | {"Ld": [4.0, 0.0, 4, 4, 4, 4]}), "Ld"),
     "zero_lead": (yaml.safe_dump(_good_doc() | {"lead": 0.0}), "lead"),
     "vector_lead": (yaml.safe_dump(_good_doc() | {"lead": [1.0, 2.0]}), "lead"),
+    "negative_cross": (yaml.safe_dump(_good_doc() | {"cross": -0.5}), "cross"),
 }
 
 
-def test_file_without_lead_flies_the_paper_law(tmp_path):
-    """`lead` is optional: a file written before it existed loads with lead 1 (no lead)."""
+def test_file_without_lead_or_cross_flies_the_paper_law(tmp_path):
+    """`lead` and `cross` are optional: a file written before they existed loads with both at 1
+    (the paper's law); a cross weight of 0 (no cross term) is allowed."""
     path = tmp_path / "old.yaml"
     path.write_text(yaml.safe_dump(_good_doc()))
-    assert "lead" not in path.read_text()
-    assert load_gains(path).lead == 1.0
+    assert "lead" not in path.read_text() and "cross" not in path.read_text()
+    assert load_gains(path).lead == 1.0 and load_gains(path).cross == 1.0
+    path.write_text(yaml.safe_dump(_good_doc() | {"cross": 0.0}))
+    assert load_gains(path).cross == 0.0
 
 
 @pytest.mark.parametrize("case", sorted(BAD))

@@ -7,6 +7,7 @@ File layout:
     a: [[a_i0, a_i1] x 6]   # command filters H1..H6
     eps: float         # sat / tanh width
     lead: float        # actuator lead ratio (docs/lead.md); optional, default 1: the paper's law
+    cross: float       # weight of eq (56)'s cross term (docs/cross.md); optional, default 1
     provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
 Floats are written with `repr`, so a round trip is exact.
 """
