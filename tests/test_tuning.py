@@ -32,10 +32,10 @@ def make_problem(name="scenario1", seeds=2, law="tanh", **overrides):
 @pytest.fixture(scope="module")
 def problem():
     """Exactly what `python -m tuning.optimize --horizon 1.5 --settle 0.5 --seeds 2
-    --tune-filters --tune-lead` builds, the gradient tests below differentiate."""
+    --tune-filters --tune-lead --tune-cross` builds, the gradient tests below differentiate."""
     cfg, cc, prob = make_problem()
     gains = paper_gains()
-    theta = optimize.to_theta(gains, tune_filters=True, tune_lead=True)
+    theta = optimize.to_theta(gains, tune_filters=True, tune_lead=True, tune_cross=True)
     return (cfg,), cc, (prob,), gains, theta
 
 

@@ -1,8 +1,9 @@
 """Robust gradient tuning of the controller gains: `python -m tuning.optimize --help`.
 
 Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, with
-`--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md):
-positive by construction. The loss (`tuning.cost.loss`) spans every
+`--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md),
+with `--tune-cross` the log of eq (56)'s cross-term weight (docs/cross.md): positive by
+construction. The loss (`tuning.cost.loss`) spans every
 `--scenario`; each scenario's training flights draw their plant from the uncertainty spec
 (plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
 smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
@@ -40,9 +41,11 @@ REJECT = 0.1  # a step from a point whose loss is > 10 % above the best seen is 
 
 
 # ----------------------------------------------------------------------------- parametrisation
-def to_theta(gains: Gains, tune_filters: bool, tune_lead: bool = False) -> dict:
+def to_theta(gains: Gains, tune_filters: bool, tune_lead: bool = False,
+             tune_cross: bool = False) -> dict:
     """Gains → unconstrained decision variables (logs of the positive gains)."""
-    names = TUNED + (("a",) if tune_filters else ()) + (("lead",) if tune_lead else ())
+    extra = (("a", tune_filters), ("lead", tune_lead), ("cross", tune_cross))
+    names = TUNED + tuple(n for n, tuned in extra if tuned)
     return {n: jnp.log(jnp.asarray(getattr(gains, n), dtype=float)) for n in names}
 
 
@@ -186,6 +189,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--tune-filters", action="store_true", help="also tune the filter a's")
     p.add_argument("--tune-lead", action="store_true",
                    help="also tune the actuator lead ratio (docs/lead.md; 1: the paper's law)")
+    p.add_argument("--tune-cross", action="store_true",
+                   help="also tune the weight of eq (56)'s cross term (docs/cross.md; 1: the "
+                        "paper's law)")
     p.add_argument("--law", default="tanh", choices=("tanh", "sat"),
                    help="law flown while tuning: tanh(z/eps) (smooth) or sat(z/eps), the one the "
                         "gate judges (docs/tuning.md)")
@@ -292,7 +298,7 @@ RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "ho
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
-            "law", "mode", "monitor")
+            "tune_cross", "law", "mode", "monitor")
 
 
 def run_id(args) -> dict:
@@ -368,7 +374,8 @@ def tune(args, cfgs, cc, problems, base, monitor=()):
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     method = make_method(args, cfgs, cc, base, problems)
-    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead), args.seeds)
+    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead, args.tune_cross),
+                 args.seeds)
     meta = dict(step=0, history=[], best=None, early=None, scale=1.0, run=run_id(args))
     if args.resume:
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))
