@@ -17,8 +17,9 @@ the compiled program, the programs of one size called in turn (forward, value_an
 …), so that the shared machine's slow phases fall on both alike; the value_and_grad figures are
 also given as a ratio to the forward pass of the same size in this run. `--no-checkpoint` adds
 value_and_grad with `Config.checkpoint` off (the reverse pass stores every step instead of
-recomputing each logged block): what checkpointing costs or saves at each size. `--forward-mode` adds value_and_grad in forward mode (`jax.jacfwd`, one
-tangent per gain: what the tuner's `--mode forward` does). Memory is XLA's analysis of the
+recomputing each logged block): what checkpointing costs or saves at each size. `--forward-mode`
+adds value_and_grad in forward mode (`jax.jacfwd`, one tangent per gain: what the tuner's
+`--mode forward` does). Memory is XLA's analysis of the
 compiled program (arguments + outputs + temporaries: the peak it allocates); the `--memory` sizes
 are compiled, not run.
 `--per-block B …` times one logged block of scenario 1's closed loop (10 RK4 steps as a scan,

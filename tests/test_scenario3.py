@@ -47,9 +47,8 @@ def test_derivatives_through_limit_hold_and_noise_match_central_differences():
     """A 0.3 s scenario-3 flight with the smooth law (tanh) and thrust_max just above hover, so
     the smooth limit is active at most samples; forward-mode derivatives (jvp) of a tracking
     loss along five directions — the gains, the actuator lead alone, eq (56)'s cross weight
-    alone, thrust_max, noise_std —
-    against central differences. Each direction is checked on its own: each path must carry a
-    derivative."""
+    alone, thrust_max, noise_std — against central differences. Each direction is checked on its
+    own: each path must carry a derivative."""
     cfg, params, gains = scenarios.scenario3(disc="tanh", horizon=0.3, log_every=4,
                                              thrust_max=5.8, lead=1.3)
     key = jax.random.PRNGKey(3)

@@ -49,6 +49,11 @@ def to_theta(gains: Gains, tune_filters: bool, tune_lead: bool = False,
     return {n: jnp.log(jnp.asarray(getattr(gains, n), dtype=float)) for n in names}
 
 
+def start_theta(gains: Gains, args) -> dict:
+    """`to_theta` with the variables a tuner command line `args` asks for."""
+    return to_theta(gains, args.tune_filters, args.tune_lead, args.tune_cross)
+
+
 def to_gains(theta: dict, base: Gains) -> Gains:
     """Decision variables → Gains; what is not tuned comes from `base`."""
     return base._replace(**{n: jnp.exp(v) for n, v in theta.items()})
@@ -374,8 +379,7 @@ def tune(args, cfgs, cc, problems, base, monitor=()):
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     method = make_method(args, cfgs, cc, base, problems)
-    tree = start(method, to_theta(base, args.tune_filters, args.tune_lead, args.tune_cross),
-                 args.seeds)
+    tree = start(method, start_theta(base, args), args.seeds)
     meta = dict(step=0, history=[], best=None, early=None, scale=1.0, run=run_id(args))
     if args.resume:
         tree, meta = load_checkpoint(ckpt, tree, run_id(args))

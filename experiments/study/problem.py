@@ -68,7 +68,6 @@ def make(args) -> Problem:
     scen, cc, cfgs, train, paper, base = optimize.setup(args)
     held = tuple(heldout(cfg, cc, nominal, spec, settle, args.seed, args.validate, paper)
                  for cfg, nominal, spec, settle in scen.values())
-    x0, unravel = ravel_pytree(optimize.to_theta(base, args.tune_filters, args.tune_lead,
-                                                 args.tune_cross))
+    x0, unravel = ravel_pytree(optimize.start_theta(base, args))
     return Problem(args, scen, cc, cfgs, train, held, paper, base,
                    curvature.Objective(cfgs, cc, optimize.to_gains), np.asarray(x0), unravel)
