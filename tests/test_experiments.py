@@ -365,3 +365,76 @@ def test_sensitivity_only_refuses_an_unknown_variant_before_flying():
 
     with pytest.raises(ValueError, match="no variant 'Ld7 x2'"):
         sensitivity.main(["--factor", "2", "--only", "Ld5,Ld7", "--seeds", "1"])
+
+
+# --- frontier: the gate's checks and issue 9's targets on hand-made flights ------------------------
+
+
+def _flights(rms, tilt, chatter, sat, diverged, margin=1.0):
+    from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
+
+    n = len(rms)
+    return ({"rms_pos_m": np.array(rms, float), "max_tilt_deg": np.array(tilt, float),
+             "sat_frac": np.array(sat, float), "diverged": np.array(diverged, bool)}
+            | {c: np.array(chatter, float) for c in CHATTER_COLS}
+            | {c: np.full(n, margin) for c in MARGIN_COLS})
+
+
+def test_frontier_grid_flies_every_chain_lead_and_cross_combination():
+    from experiments import frontier
+
+    g = paper_gains()
+    sets = frontier.grid(g, [1.0, 2.0], [1.0, 1.5], [0.5])
+    assert list(sets) == ["chain x1, L 1, c 0.5", "chain x1, L 1.5, c 0.5",
+                          "chain x2, L 1, c 0.5", "chain x2, L 1.5, c 0.5"]
+    a0, s = np.asarray(g.a), sets["chain x2, L 1.5, c 0.5"]
+    np.testing.assert_allclose(s.a[1:4], a0[1:4] * [4.0, 2.0])  # ω_n × 2, same damping
+    np.testing.assert_allclose(s.a[[0, 4, 5]], a0[[0, 4, 5]])
+    assert (s.lead, s.cross) == (1.5, 0.5)
+    np.testing.assert_allclose(s.k, g.k)
+
+
+def test_frontier_judges_each_set_by_the_gates_checks_and_the_issues_targets():
+    """By hand, on four flights per scenario: the paper's gains against themselves pass every gate
+    check and miss only the 0.5× tracking target (ratio 1); a set at 0.4× the error that chatters
+    2.5× in scenario 2 fails that check alone; one that loses a scenario-3 flight the paper's
+    gains keep fails divergence there, and its p95 tilt 1.5× the paper's misses the tilt target."""
+    from dobjax import scenarios
+    from experiments import frontier
+
+    cfgs = {s: scenarios.get(s, horizon=2.0, disc="sat")[0] for s in frontier.SCENARIOS}
+    rms, tilt, keep = [1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0], [0, 0, 0, 0]
+    paper = _flights(rms, tilt, [1.0] * 4, [0.01] * 4, keep)
+    fast = _flights(0.4 * np.array(rms), tilt, [1.0] * 4, [0.01] * 4, keep)
+    chatty = _flights(0.4 * np.array(rms), tilt, [2.5] * 4, [0.01] * 4, keep)
+    lossy = _flights(0.4 * np.array(rms), 1.5 * np.array(tilt), [1.0] * 4, [0.01] * 4,
+                     [0, 0, 0, 1])
+    m = {s: {"paper": paper, "same": paper, "fast": fast, "lossy": fast} for s in cfgs}
+    m["scenario2"]["fast"] = chatty
+    m["scenario3"]["lossy"] = lossy
+
+    same = frontier.judge("same", m, cfgs)
+    assert same["gate"] == []
+    assert same["targets"] == ["scenario1 late RMS mean", "scenario1 late RMS p99"]
+    assert same["scenarios"]["scenario1"]["rms_p99"] == 1.0
+
+    fast_ = frontier.judge("fast", m, cfgs)
+    assert fast_["gate"] == ["scenario2 chattering"] and fast_["targets"] == []
+    s1 = fast_["scenarios"]["scenario1"]
+    assert math.isclose(s1["rms_mean"], 0.4) and math.isclose(s1["rms_p99"], 0.4)
+    assert math.isclose(fast_["scenarios"]["scenario2"]["chatter"], 2.5)
+
+    lossy_ = frontier.judge("lossy", m, cfgs)
+    assert lossy_["gate"] == ["scenario3 divergence"]
+    assert lossy_["targets"] == ["scenario3 tilt p95"]
+    s3 = lossy_["scenarios"]["scenario3"]
+    assert (s3["lost"], s3["paper_lost"]) == (1, 0)
+    assert math.isclose(s3["tilt_p95"], 1.5)
+
+
+def test_frontier_refuses_a_negative_cross_weight_before_flying(capsys):
+    from experiments import frontier
+
+    status, err = _cli_in_process(frontier.main, ["--cross", "1,-0.5", "--seeds", "1"], capsys)
+    assert (status, err) == (2, ["error: --chain and --lead must be positive, --cross "
+                                 "non-negative, all finite; --seeds at least 1"])
