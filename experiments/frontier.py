@@ -74,7 +74,7 @@ def judge(name: str, m: dict, cfgs: dict, limits: CostConfig = CostConfig()) -> 
                       rms_mean=ratio("rms_pos_m", np.mean),
                       rms_p99=ratio("rms_pos_m", lambda x: np.percentile(x, 99)),
                       tilt_p95=ratio("max_tilt_deg", lambda x: np.percentile(x, 95)),
-                      chatter=max(a / b for a, b in zip(pt["chatter"], pp["chatter"])),
+                      chatter=[a / b for a, b in zip(pt["chatter"], pp["chatter"])],
                       sat=(pt["sat_frac"], pp["sat_frac"]))
         if s != "scenario2" and not out[s]["tilt_p95"] <= TILT_P95:  # NaN fails too
             target_fails.append(f"{s} tilt p95")
@@ -89,15 +89,17 @@ def _cells(r: dict) -> list[str]:
     s1, s3 = s.get("scenario1"), s.get("scenario3")
     return [f"{s1['rms_mean']:.3f} / {s1['rms_p99']:.3f}" if s1 else "-",
             f"{s3['lost']} ({s3['paper_lost']})" if s3 else "-",
-            " / ".join(f"{s[n]['chatter']:.2f}" if n in s else "-" for n in SCENARIOS),
+            " / ".join(f"{max(s[n]['chatter']):.2f}" if n in s else "-" for n in SCENARIOS),
+            " / ".join(f"{c:.2f}" for c in s3["chatter"]) if s3 else "-",
             f"{s3['sat'][0]:.3f} ({s3['sat'][1]:.3f})" if s3 else "-",
             ", ".join(r["gate"]) or "none", ", ".join(r["targets"]) or "none"]
 
 
 def table(rows: dict) -> str:
     """Markdown: one row per judged set."""
-    head = ("| set | s1 late RMS mean / p99 | s3 lost (paper) | chattering s1 / s2 / s3 "
-            "| s3 saturated time (paper) | gate checks failed | targets missed |")
+    head = ("| set | s1 late RMS mean / p99 | s3 lost (paper) | chattering s1 / s2 / s3 (largest "
+            "of U2–U4) | s3 chattering U2 / U3 / U4 | s3 saturated time (paper) "
+            "| gate checks failed | targets missed |")
     return "\n".join([head, "|---" * (head.count("|") - 1) + "|"]
                      + [f"| {k} | " + " | ".join(_cells(r)) + " |" for k, r in rows.items()])
 

@@ -422,7 +422,9 @@ def test_frontier_judges_each_set_by_the_gates_checks_and_the_issues_targets():
     assert fast_["gate"] == ["scenario2 chattering"] and fast_["targets"] == []
     s1 = fast_["scenarios"]["scenario1"]
     assert math.isclose(s1["rms_mean"], 0.4) and math.isclose(s1["rms_p99"], 0.4)
-    assert math.isclose(fast_["scenarios"]["scenario2"]["chatter"], 2.5)
+    np.testing.assert_allclose(fast_["scenarios"]["scenario2"]["chatter"], [2.5] * 3)
+    assert frontier.table({"fast": fast_}).splitlines()[2].split(" | ")[3:5] == [
+        "1.00 / 2.50 / 1.00", "1.00 / 1.00 / 1.00"]
 
     lossy_ = frontier.judge("lossy", m, cfgs)
     assert lossy_["gate"] == ["scenario3 divergence"]
