@@ -128,8 +128,9 @@ def figure(rows: dict) -> bytes:
             ax.plot([], [], "s", color=colours[family], label=family)  # the legend's swatch
         xy = (s1["rms_p99"], s3["lost"] / max(s3["paper_lost"], 1))
         ax.plot(*xy, "o", ms=8, color=colours[family], mfc="none" if r["gate"] else None)
-        ax.annotate(chain.removeprefix("chain "), xy, textcoords="offset points", xytext=(5, 4),
-                    fontsize=7)
+        offset = [(5, 4), (5, -10), (-30, 4), (-30, -10)][list(colours).index(family) % 4]
+        ax.annotate(chain.removeprefix("chain "), xy, textcoords="offset points", xytext=offset,
+                    fontsize=7, color=colours[family])  # one corner per family: labels apart
     ax.axvline(TRACKING, color="k", ls="--", lw=1)
     ax.axhline(1.0, color="k", ls="--", lw=1)
     ax.set_xlabel("scenario 1: late RMS position error p99, × the paper's")
