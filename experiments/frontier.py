@@ -64,7 +64,7 @@ def judge(name: str, m: dict, cfgs: dict, limits: CostConfig = CostConfig()) -> 
                                    limits.max_chatter, limits.max_saturation) if not ok]
         if not pair["flights"]:
             continue
-        both = ~(np.asarray(mp["diverged"], bool) | np.asarray(mt["diverged"], bool))
+        both = gate.kept(mp, mt)
 
         def ratio(col, q):
             return float(q(np.asarray(mt[col])[both]) / q(np.asarray(mp[col])[both]))

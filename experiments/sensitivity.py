@@ -34,7 +34,7 @@ import numpy as np
 
 from dobjax import paper_gains, scenarios
 from dobjax.params import Gains
-from tuning import montecarlo, training, uncertainty
+from tuning import gate, montecarlo, training, uncertainty
 from tuning.flight_metrics import CHATTER_COLS
 from tuning.gains_io import resolve_gains
 from tuning.io import cli_errors, write_atomic
@@ -99,7 +99,7 @@ def row(name: str, s1: dict, s2: dict, s3: dict | None = None) -> dict:
                diverged=int(np.sum(s1[name]["diverged"]) + np.sum(s2[name]["diverged"])))
     if s3 is None:
         return out
-    both = ~(np.asarray(s3[name]["diverged"], bool) | np.asarray(s3["paper"]["diverged"], bool))
+    both = gate.kept(s3[name], s3["paper"])
     out["s3_diverged"] = int(np.sum(s3[name]["diverged"]))
     if not both.any():
         return out | dict(s3_rms=float("nan"), s3_chatter=float("nan"))

@@ -398,7 +398,8 @@ def test_frontier_judges_each_set_by_the_gates_checks_and_the_issues_targets():
     """By hand, on four flights per scenario: the paper's gains against themselves pass every gate
     check and miss only the 0.5× tracking target (ratio 1); a set at 0.4× the error that chatters
     2.5× in scenario 2 fails that check alone; one that loses a scenario-3 flight the paper's
-    gains keep fails divergence there, and its p95 tilt 1.5× the paper's misses the tilt target."""
+    gains keep fails divergence there, and its p95 tilt 1.5× the paper's misses the tilt target
+    (which the issue sets on the sweeps of scenarios 1 and 3, not on scenario 2's set-point step)."""
     from dobjax import scenarios
     from experiments import frontier
 
@@ -412,6 +413,8 @@ def test_frontier_judges_each_set_by_the_gates_checks_and_the_issues_targets():
     m = {s: {"paper": paper, "same": paper, "fast": fast, "lossy": fast} for s in cfgs}
     m["scenario2"]["fast"] = chatty
     m["scenario3"]["lossy"] = lossy
+    m["scenario2"]["lossy"] = _flights(0.4 * np.array(rms), 1.5 * np.array(tilt), [1.0] * 4,
+                                       [0.01] * 4, keep)  # tilt target: scenarios 1 and 3 only
 
     same = frontier.judge("same", m, cfgs)
     assert same["gate"] == []

@@ -55,11 +55,16 @@ def figures(m: dict) -> dict:
     )
 
 
+def kept(*ms: dict) -> np.ndarray:
+    """The flights that none of these per-flight metrics (gain sets on the same flights) lost."""
+    return ~np.any([np.asarray(m["diverged"], bool) for m in ms], axis=0)
+
+
 def paired(mp: dict, mt: dict) -> dict:
     """Mean chattering (U2…U4), saturated time and largest tilt of both gain sets over the flights
     that neither diverged on: what the checks compare (a flight only the tuned gains survive is
     flown at the edge and would count against them)."""
-    both = ~(np.asarray(mp["diverged"], bool) | np.asarray(mt["diverged"], bool))
+    both = kept(mp, mt)
 
     def over(m, col, reduce):
         return float(reduce(np.asarray(m[col])[both])) if both.any() else None
