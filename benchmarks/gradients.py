@@ -60,9 +60,10 @@ class Program:
 
 def loss(g, keys, horizon: float, checkpoint: bool = True):
     """Scenario 1 with tanh: the mean over seeds of one flight's mean squared position error."""
-    from dobjax import fold, scenarios
+    from dobjax import fold, scenarios, sim
 
     cfg, params, _ = scenarios.scenario1(horizon=horizon, disc="tanh", checkpoint=checkpoint)
+    cfg = sim.batch_budget(cfg, keys.shape[0])  # as the tuner's flights (tuning.cost.batch_stats)
     target = jnp.concatenate([jnp.asarray(params.x1d), jnp.asarray(params.x5d)[:1]])
 
     def update(acc, smp):

@@ -111,6 +111,7 @@ class Config:
     rotor_lag: bool = False  # first-order rotor lag (scenario 2)
     noise_every: int = 10  # Dryden noise sample time in steps (Ts = 0.01 s at dt = 1e-3)
     checkpoint: bool = True  # rematerialise the time scans and RK4 stages in reverse mode
+    checkpoint_budget: int = 2**22  # bytes per flight the reverse pass may keep (sim.fold)
     actuator_limits: bool = False  # rotor thrusts limited to [0, thrust_max] (faults.actuate)
     control_rate: float = 0.0  # controller sample rate [Hz]; 0: continuous, inside every RK4 stage
     control_delay: int = 0  # computation delay [control samples], with a control rate
@@ -146,7 +147,7 @@ def validate(cfg: Config, params: Params, gains: Gains, batched_params: bool = F
     n = cfg.horizon / cfg.dt
     if abs(n - round(n)) > 1e-6 * max(1.0, n):
         raise ValueError(f"cfg.dt={cfg.dt} does not divide cfg.horizon={cfg.horizon}")
-    for name in ("log_every", "noise_every"):
+    for name in ("log_every", "noise_every", "checkpoint_budget"):
         v = getattr(cfg, name)
         if not (isinstance(v, int) and v >= 1):
             raise ValueError(f"cfg.{name} must be a positive integer, got {v!r}")

@@ -21,6 +21,7 @@ costs no controller evaluation: 4 per period instead of 4 per RK4 step.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from typing import NamedTuple
@@ -286,11 +287,29 @@ def _segment_length(n: int) -> int:
     return max(d for d in range(1, math.isqrt(n) + 1) if n % d == 0)
 
 
-CHECKPOINT_BUDGET = 2**22  # bytes per flight of block-start states kept for the reverse pass
-
-
 def _nbytes(tree) -> int:
     return sum(x.size * x.dtype.itemsize for x in jax.tree.leaves(tree))
+
+
+def checkpoint_levels(budget: int, n_steps: int, n_blocks: int, step_bytes: int,
+                      block_bytes: int) -> int:
+    """How many levels of time scans `fold`'s reverse pass checkpoints, within `budget` bytes
+    per flight: 0 where every step's four stage inputs and its carry (5 × step_bytes) fit, so
+    that only the RK4 stages are recomputed; 1 where one state per logged block (block_bytes)
+    fits, and each block is flown again in the reverse pass; 2 beyond (segments of blocks,
+    memory ~√T)."""
+    if n_steps * (len(RK4_TABLEAU) + 1) * step_bytes <= budget:
+        return 0
+    return 1 if n_blocks * block_bytes <= budget else 2
+
+
+REVERSE_BUDGET = 2**30  # bytes the reverse pass of one device's flights may keep (`batch_budget`)
+
+
+def batch_budget(cfg: Config, flights: int) -> Config:
+    """cfg with `checkpoint_budget` set so that `flights` flights flown at once (vmapped on one
+    device) keep at most `REVERSE_BUDGET` bytes for the reverse pass between them."""
+    return dataclasses.replace(cfg, checkpoint_budget=max(1, REVERSE_BUDGET // flights))
 
 
 def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_params=None):
@@ -306,9 +325,10 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
     d and the rotor commands are computed from that stage once per sample (`sample_outputs`).
     After a divergence the state is frozen and the outputs are those of the safe state the frozen
     flight steps (the initial one).
-    Time is a `lax.scan` over logged blocks of steps, each block under `jax.checkpoint`: the
-    reverse pass keeps one state per block and recomputes the block. Where those states pass
-    `CHECKPOINT_BUDGET` per flight, blocks are grouped into checkpointed segments (memory ~√T).
+    Time is a `lax.scan` over logged blocks of steps, and the reverse pass keeps what
+    `cfg.checkpoint_budget` bytes per flight allow (`checkpoint_levels`): every step's RK4 stage
+    inputs where they fit; else one state per block, each block under `jax.checkpoint` and flown
+    again; else checkpointed segments of blocks (memory ~√T). The stages are recomputed in each.
     Dryden noise is drawn once per sample and block (the stream of `wind.noise`, unchanged).
     Returns (acc, ys stacked over samples, diverged).
     """
@@ -371,10 +391,8 @@ def fold(cfg: Config, params: Params, gains: Gains, key, update, acc0, model_par
 
     n_blocks = cfg.n_log - 1
     flight0 = (s0, hold0, jnp.asarray(0), zero == 0)  # k unbatched: see `advance`
-    if not cfg.checkpoint:
-        levels = 0
-    else:
-        levels = 1 if n_blocks * _nbytes((flight0, acc0)) <= CHECKPOINT_BUDGET else 2
+    levels = checkpoint_levels(cfg.checkpoint_budget, cfg.n_steps, n_blocks, _nbytes(flight0),
+                               _nbytes((flight0, acc0))) if cfg.checkpoint else 0
     if levels == 2:
         seg = _segment_length(n_blocks)
         inner = jax.checkpoint(block, prevent_cse=False)  # scan already keeps CSE out

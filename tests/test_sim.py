@@ -145,6 +145,42 @@ def test_the_derivative_program_holds_one_copy_of_the_vector_field():
 SMOOTH = dict(wind=False, dryden=False, failure=False, disc="tanh", horizon=2.0)
 
 
+def test_checkpoint_levels_follow_the_budget_at_their_boundaries():
+    """1000 steps of 100 B (each keeps 4 stage inputs and its carry: 500 000 B in all), 100
+    blocks of 120 B (12 000 B): level 0 from 500 000 B of budget per flight, 1 from 12 000 B, 2
+    below; and a batch's budget is the device's shared by its flights."""
+    def level(budget):
+        return sim.checkpoint_levels(budget, 1000, 100, 100, 120)
+
+    assert [level(b) for b in (500_000, 499_999, 12_000, 11_999, 1)] == [0, 1, 1, 2, 2]
+    cfg, _, _ = scenarios.scenario1()
+    assert sim.batch_budget(cfg, 64).checkpoint_budget == sim.REVERSE_BUDGET // 64
+
+
+def test_the_reverse_pass_is_the_same_at_every_checkpoint_level():
+    """value_and_grad of a fold-reduced loss over 0.5 s of scenario 3 (float64, as every test)
+    with every step's stage inputs kept (level 0), one state per block (1) and segments of
+    blocks (2), chosen by the budget alone: the same to rounding, and each level keeps less
+    memory than the one before (so the budget did change the program)."""
+    import dataclasses
+
+    cfg, params, gains = scenarios.scenario3(horizon=0.5)
+    budgets = {0: 2**30, 1: 40_000, 2: 100}  # a flight's state is 385 B: level 0 needs ~1 MB
+
+    def loss(g, budget):
+        c = dataclasses.replace(cfg, checkpoint_budget=budget)
+        update = lambda acc, smp: (acc + jnp.sum(smp["X"][:3] ** 2), None)  # noqa: E731
+        return sim.fold(c, params, g, jax.random.PRNGKey(1), update, jnp.zeros(()))[0]
+
+    runs = {lv: jax.jit(jax.value_and_grad(loss), static_argnums=1).lower(gains, b).compile()
+            for lv, b in budgets.items()}
+    out = {lv: exe(gains) for lv, exe in runs.items()}
+    for lv in (1, 2):
+        assert tree_allclose(out[lv], out[0], rtol=1e-12, atol=1e-15), lv
+    temp = {lv: exe.memory_analysis().temp_size_in_bytes for lv, exe in runs.items()}
+    assert temp[0] > 2 * temp[1] and temp[1] > temp[2], temp
+
+
 def test_rk4_converges_at_fourth_order_in_the_closed_loop():
     """Disturbance-free, smooth (tanh) flight, 2 s, logged every 40 ms at four step sizes."""
     dts = [4e-3, 2e-3, 1e-3, 5e-4]

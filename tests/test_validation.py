@@ -45,6 +45,8 @@ BAD = {
     "dt does not divide horizon": (lambda: scenarios.scenario1(dt=3e-3, horizon=1.0), "dt"),
     "log_every does not divide steps": (lambda: scenarios.scenario1(horizon=1.0, log_every=7),
                                         "log_every"),
+    "zero checkpoint budget": (lambda: scenarios.scenario1(checkpoint_budget=0),
+                               "checkpoint_budget"),
     "unknown disc": (lambda: scenarios.scenario1(disc="sign"), "disc"),
     "unknown controller": (lambda: scenarios.scenario1(controller="pid"), "controller"),
     "negative k": (lambda: with_gain("k", 1, -6.0), "k"),

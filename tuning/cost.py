@@ -40,7 +40,7 @@ import jax.numpy as jnp
 
 from dobjax import metrics
 from dobjax.params import Config, Gains, Params
-from dobjax.sim import over_devices
+from dobjax.sim import batch_budget, over_devices
 
 OBJECTIVES = ("mean", "cvar", "mean+cvar")
 
@@ -119,10 +119,11 @@ def sample_dt(cfg: Config) -> float:
 def batch_stats(cfg: Config, cc: CostConfig, model: Params, plants: Params, gains: Gains, keys,
                 settle, fly=metrics.flight_stats):
     """`metrics.flight_stats` (or `fly`, e.g. `metrics.flight_errors`) vmapped over the plants'
-    and keys' leading axis, split over the local devices (`dobjax.sim.over_devices`)."""
+    and keys' leading axis, split over the local devices (`dobjax.sim.over_devices`); the reverse
+    pass of each device's flights keeps what `dobjax.sim.REVERSE_BUDGET` allows."""
     def run(plants, keys, gains, model, settle):
-        return jax.vmap(lambda p, k: fly(cfg, model, p, gains, k, settle, cc.smoothing))(plants,
-                                                                                        keys)
+        c = batch_budget(cfg, keys.shape[0])
+        return jax.vmap(lambda p, k: fly(c, model, p, gains, k, settle, cc.smoothing))(plants, keys)
 
     split = over_devices(run, (True, True, False, False, False), keys.shape[0])
     return split(plants, keys, gains, model, settle)
