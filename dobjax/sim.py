@@ -303,7 +303,7 @@ def checkpoint_levels(budget: int, n_steps: int, n_blocks: int, step_bytes: int,
     return 1 if n_blocks * block_bytes <= budget else 2
 
 
-REVERSE_BUDGET = 2**30  # bytes the reverse pass of one device's flights may keep (`batch_budget`)
+REVERSE_BUDGET = 2**30  # bytes the reverse pass of one batch on one device may keep
 
 
 def batch_budget(cfg: Config, flights: int) -> Config:

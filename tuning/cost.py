@@ -120,7 +120,8 @@ def batch_stats(cfg: Config, cc: CostConfig, model: Params, plants: Params, gain
                 settle, fly=metrics.flight_stats):
     """`metrics.flight_stats` (or `fly`, e.g. `metrics.flight_errors`) vmapped over the plants'
     and keys' leading axis, split over the local devices (`dobjax.sim.over_devices`); the reverse
-    pass of each device's flights keeps what `dobjax.sim.REVERSE_BUDGET` allows."""
+    pass of each device's share keeps what `dobjax.sim.REVERSE_BUDGET` allows (per problem: a loss
+    over S scenarios may keep S times that)."""
     def run(plants, keys, gains, model, settle):
         c = batch_budget(cfg, keys.shape[0])
         return jax.vmap(lambda p, k: fly(c, model, p, gains, k, settle, cc.smoothing))(plants, keys)
