@@ -157,28 +157,33 @@ def test_checkpoint_levels_follow_the_budget_at_their_boundaries():
     assert sim.batch_budget(cfg, 64).checkpoint_budget == sim.REVERSE_BUDGET // 64
 
 
-def test_the_reverse_pass_is_the_same_at_every_checkpoint_level():
-    """value_and_grad of a fold-reduced loss over 0.5 s of scenario 3 (float64, as every test)
-    with every step's stage inputs kept (level 0), one state per block (1) and segments of
-    blocks (2), chosen by the budget alone: the same to rounding, and each level keeps less
-    memory than the one before (so the budget did change the program)."""
-    import dataclasses
-
+def test_the_reverse_pass_is_the_same_at_every_checkpoint_level(monkeypatch):
+    """value_and_grad of a fold-reduced loss over 4 flights of 0.5 s of scenario 3 (float64, as
+    every test), their budget set by `batch_budget` from three device budgets: every step's stage
+    inputs kept (level 0), one state per block (1), segments of blocks (2). The value and the
+    gradient are the same to rounding; each level keeps less memory than the one before, and at
+    level 0 the batch keeps no more than its budget (a state is 770 B here, so level 0 needs
+    500 × 5 × 770 B ≈ 1.9 MB per flight, and one state per block about 38 kB)."""
     cfg, params, gains = scenarios.scenario3(horizon=0.5)
-    budgets = {0: 2**30, 1: 40_000, 2: 100}  # a flight's state is 385 B: level 0 needs ~1 MB
+    keys = jax.random.split(jax.random.PRNGKey(1), 4)
+    # level 1's 4 MB would hold one flight's stage inputs, not the four flights' (1 MB each)
+    device_budgets = {0: 4 * 2_500_000, 1: 4 * 1_000_000, 2: 4 * 1_000}
 
-    def loss(g, budget):
-        c = dataclasses.replace(cfg, checkpoint_budget=budget)
+    def loss(g):
+        c = sim.batch_budget(cfg, keys.shape[0])
         update = lambda acc, smp: (acc + jnp.sum(smp["X"][:3] ** 2), None)  # noqa: E731
-        return sim.fold(c, params, g, jax.random.PRNGKey(1), update, jnp.zeros(()))[0]
+        fly = lambda k: sim.fold(c, params, g, k, update, jnp.zeros(()))[0]  # noqa: E731
+        return jnp.mean(jax.vmap(fly)(keys))
 
-    runs = {lv: jax.jit(jax.value_and_grad(loss), static_argnums=1).lower(gains, b).compile()
-            for lv, b in budgets.items()}
-    out = {lv: exe(gains) for lv, exe in runs.items()}
-    for lv in (1, 2):
-        assert tree_allclose(out[lv], out[0], rtol=1e-12, atol=1e-15), lv
-    temp = {lv: exe.memory_analysis().temp_size_in_bytes for lv, exe in runs.items()}
-    assert temp[0] > 2 * temp[1] and temp[1] > temp[2], temp
+    runs = {}
+    for level, budget in device_budgets.items():
+        monkeypatch.setattr(sim, "REVERSE_BUDGET", budget)
+        runs[level] = jax.jit(jax.value_and_grad(loss)).lower(gains).compile()
+    out = {level: exe(gains) for level, exe in runs.items()}
+    for level in (1, 2):
+        assert tree_allclose(out[level], out[0], rtol=1e-12, atol=1e-15), level
+    temp = {level: exe.memory_analysis().temp_size_in_bytes for level, exe in runs.items()}
+    assert device_budgets[0] >= temp[0] > 2 * temp[1] and temp[1] > temp[2], temp
 
 
 def test_rk4_converges_at_fourth_order_in_the_closed_loop():
