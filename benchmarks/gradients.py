@@ -70,10 +70,10 @@ def loss(g, keys, horizon: float, checkpoint: bool = True):
         e = smp["X"][jnp.array([0, 1, 8])] - target
         return acc + e @ e, None
 
-    def one(key):
-        return fold(cfg, params, g, key, update, jnp.zeros(()))[0] / cfg.n_log
+    def one(key, g_):
+        return fold(cfg, params, g_, key, update, jnp.zeros(()))[0] / cfg.n_log
 
-    return jnp.mean(jax.vmap(one)(keys))
+    return jnp.mean(jax.vmap(one)(keys, sim.per_flight(g, keys.shape[0])))  # as the tuner's
 
 
 def loss_and_grad(g, keys, horizon: float, checkpoint: bool = True):
@@ -139,20 +139,19 @@ def block_programs(batch: int, blocks: int):
     from dobjax import scenarios, sim
 
     cfg, params, gains = scenarios.scenario1(horizon=1.0, disc="tanh")
-    gains = jax.tree.map(jnp.asarray, gains)
-    s0 = jax.tree.map(lambda x: jnp.broadcast_to(x, (batch,) + x.shape),
-                      sim.initial_state(cfg, params, gains, params))
+    s0 = sim.per_flight(sim.initial_state(cfg, params, gains, params), batch)
+    gains = sim.per_flight(gains, batch)  # as the tuner's flights
     noise = jnp.zeros(3)
 
     def block(g, s, remat=False):
-        def one(x):
+        def one(x, g_):
             def field(t, y):
-                return sim.vector_field(t, y, noise, 0.0, cfg, params, g, params)
+                return sim.vector_field(t, y, noise, 0.0, cfg, params, g_, params)
 
             def step(y, _):
                 return sim.rk4(field, 0.0, y, cfg.dt, has_aux=True, remat=remat)[0], None
             return jax.lax.scan(step, x, None, length=cfg.log_every)[0]
-        return jax.vmap(one)(s)
+        return jax.vmap(one)(s, g)
 
     def forward(g, s):
         return jax.lax.scan(lambda c, _: (block(g, c), None), s, None, length=blocks)[0]

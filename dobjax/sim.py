@@ -306,6 +306,15 @@ def checkpoint_levels(budget: int, n_steps: int, n_blocks: int, step_bytes: int,
 REVERSE_BUDGET = 2**30  # bytes the reverse pass of one batch on one device may keep
 
 
+def per_flight(tree, flights: int):
+    """`tree` (the gains) repeated along a new leading axis, to vmap over with the `flights`
+    that share it. Closed over by the vmapped flights, a leaf's cotangent is summed over the
+    batch at each use, one reduction per gain read at every RK4 stage of the reverse pass;
+    vmapped as copies, each flight accumulates its own and the broadcast's transpose sums them
+    once, after the time scans. The forward program is the same (XLA folds the broadcast)."""
+    return jax.tree.map(lambda x: jnp.broadcast_to(x, (flights,) + jnp.shape(x)), tree)
+
+
 def batch_budget(cfg: Config, flights: int) -> Config:
     """cfg with `checkpoint_budget` set so that `flights` flights flown at once (vmapped on one
     device) keep at most `REVERSE_BUDGET` bytes for the reverse pass between them."""

@@ -71,19 +71,23 @@ def test_rk4_remat_gradient_is_the_analytic_derivative_of_the_taylor_step():
         assert (prims["remat2"] > 0) == remat, prims
 
 
-def primitives(jaxpr, counts=None):
-    """{primitive name: count} over a jaxpr and every jaxpr nested in its equations."""
-    import collections
-
-    counts = collections.Counter() if counts is None else counts
+def equations(jaxpr, in_loop=False):
+    """(equation, whether a scan or while loop holds it) over a jaxpr and every jaxpr nested in
+    its equations."""
     for eqn in jaxpr.eqns:
-        counts[eqn.primitive.name] += 1
+        yield eqn, in_loop
         for v in eqn.params.values():
             for sub in v if isinstance(v, (tuple, list)) else (v,):
                 inner = getattr(sub, "jaxpr", sub)
                 if hasattr(inner, "eqns"):
-                    primitives(inner, counts)
-    return counts
+                    yield from equations(inner, in_loop or eqn.primitive.name in ("scan", "while"))
+
+
+def primitives(jaxpr):
+    """{primitive name: count} over a jaxpr and every jaxpr nested in its equations."""
+    import collections
+
+    return collections.Counter(eqn.primitive.name for eqn, _ in equations(jaxpr))
 
 
 def _nonlinear_step(rk4, g, s, remat=False):
@@ -184,6 +188,38 @@ def test_the_reverse_pass_is_the_same_at_every_checkpoint_level(monkeypatch):
         assert tree_allclose(out[level], out[0], rtol=1e-12, atol=1e-15), level
     temp = {level: exe.memory_analysis().temp_size_in_bytes for level, exe in runs.items()}
     assert device_budgets[0] >= temp[0] > 2 * temp[1] and temp[1] > temp[2], temp
+
+
+def test_per_flight_gains_sum_their_cotangents_once_after_the_time_scans():
+    """Gains closed over by vmapped flights have their cotangent summed over the batch inside
+    the reverse time scans, at each use; `per_flight` copies, vmapped with the flights, are
+    summed after them, with no reduction over the batch in any loop, and give the gradient of
+    the flights differentiated one by one (scenario 1, 0.3 s, 11 flights, float64). The mean
+    wind is off: the same on every flight, it adds a sum over the batch toward the plant's
+    cotangent, which the gradient does not ask for and XLA drops."""
+    cfg, params, gains = scenarios.scenario1(horizon=0.3, wind=False)
+    keys = jax.random.split(jax.random.PRNGKey(2), 11)
+    update = lambda acc, smp: (acc + jnp.sum(smp["X"][:3] ** 2), None)  # noqa: E731
+
+    def fly(g, k):
+        return sim.fold(cfg, params, g, k, update, jnp.zeros(()))[0]
+
+    def shared(g):
+        return jnp.mean(jax.vmap(lambda k: fly(g, k))(keys))
+
+    def copied(g):
+        return jnp.mean(jax.vmap(fly)(sim.per_flight(g, keys.shape[0]), keys))
+
+    def batch_sums_in_loops(loss):
+        jaxpr = jax.make_jaxpr(jax.grad(loss))(gains).jaxpr
+        return sum(eqn.primitive.name == "reduce_sum" and in_loop and 0 in eqn.params["axes"]
+                   and eqn.invars[0].aval.shape[0] == keys.shape[0]
+                   for eqn, in_loop in equations(jaxpr))
+
+    assert batch_sums_in_loops(shared) > 0 and batch_sums_in_loops(copied) == 0
+    grad_one = jax.jit(jax.grad(fly))
+    looped = jax.tree.map(lambda *g: sum(g) / len(g), *[grad_one(gains, k) for k in keys])
+    assert tree_allclose(jax.jit(jax.grad(copied))(gains), looped, rtol=1e-10, atol=1e-14)
 
 
 def test_rk4_converges_at_fourth_order_in_the_closed_loop():

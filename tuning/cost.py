@@ -40,7 +40,7 @@ import jax.numpy as jnp
 
 from dobjax import metrics
 from dobjax.params import Config, Gains, Params
-from dobjax.sim import batch_budget, over_devices
+from dobjax.sim import batch_budget, over_devices, per_flight
 
 OBJECTIVES = ("mean", "cvar", "mean+cvar")
 
@@ -124,7 +124,8 @@ def batch_stats(cfg: Config, cc: CostConfig, model: Params, plants: Params, gain
     over S scenarios may keep S times that)."""
     def run(plants, keys, gains, model, settle):
         c = batch_budget(cfg, keys.shape[0])
-        return jax.vmap(lambda p, k: fly(c, model, p, gains, k, settle, cc.smoothing))(plants, keys)
+        return jax.vmap(lambda p, k, g: fly(c, model, p, g, k, settle, cc.smoothing))(
+            plants, keys, per_flight(gains, keys.shape[0]))
 
     split = over_devices(run, (True, True, False, False, False), keys.shape[0])
     return split(plants, keys, gains, model, settle)
