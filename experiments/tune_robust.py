@@ -66,7 +66,7 @@ def cost_curve(history, path):
     ax.set_ylabel("relative to the paper gains")
     ax.grid(True, alpha=0.3, which="both")
     ax.legend(fontsize=7)
-    ax.set_title("Robust tuning: training loss on the fixed training flights")
+    ax.set_title("Robust tuning: training loss per step, on that step's training flights")
     pl.save(fig, path)
 
 

@@ -192,14 +192,23 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
     out = tmp_path / "study"
     rc = cli.main(["--out", str(out), "--horizon", str(H), "--settle", "0.5", "--seeds", "2",
                    "--holdout", "2", "--sizes", "16", "--repeats", "1", "--sigma0", "0.3",
-                   "--budget", "200", "--eval-every", "100", "--ratio-reps", "1"])
+                   "--budget", "200", "--eval-every", "100", "--ratio-reps", "1",
+                   "--methods", *cli.METHODS])
     assert rc == 0
     for name in ("table.md", "results.json", "heldout_cost.png"):
         assert (out / name).stat().st_size > 0
     doc = json.loads((out / "results.json").read_text())
     part = doc["parts"]["16 variables"]
     assert set(part["runs"]) == {"Adam (lr 0.05)", "L-BFGS", "Levenberg-Marquardt",
-                                 "CMA-ES seed 0", "CMA-ES seed 0 then Adam"}
+                                 "CMA-ES seed 0", "CMA-ES seed 0 then Adam",
+                                 "Adam, fresh flights per step"}
+    # fresh flights: after the first step, the best point and the paper's reference flown on them
+    fixed, fresh = (part["runs"][n]["trace"] for n in ("Adam (lr 0.05)",
+                                                       "Adam, fresh flights per step"))
+    F = part["F"]
+    assert fresh[0]["charge"] == fixed[0]["charge"] == pytest.approx(part["rho"]["vg"] * F)
+    assert len(fresh) > 1 and all(t["charge"] == pytest.approx((part["rho"]["vg"] + 2) * F)
+                                  for t in fresh[1:])
     paper = part["paper"]["loss"]
     for name, run in part["runs"].items():
         assert run["steps"] >= 1

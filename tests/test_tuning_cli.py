@@ -115,6 +115,42 @@ def test_monitor_training_and_validation_flights_are_disjoint():
     assert training.MONITOR_OFFSET + training.MAX_FLIGHTS - 1 <= np.iinfo(np.int32).max  # last index
 
 
+def test_resample_trains_each_step_on_its_own_flights_and_resumes_bit_for_bit(tmp_path,
+                                                                              monkeypatch):
+    """`--resample`: step s trains on flights 2^30 + 2s + i (its recorded loss is `cost.loss` at
+    its θ there, computed here without the tuner's program, and not the loss on step 0's
+    flights); each step is judged against the best point flown on the same flights; an
+    interrupted run resumed from its checkpoint gives the same gains and history."""
+    argv = lambda out, *x: _argv(out, 4, "--resample", *x)  # noqa: E731
+    rc = optimize.main(argv(tmp_path / "a.yaml"))
+    fname = {0: "{}.yaml", 1: "{}.rejected.yaml"}[rc]
+    hist = _history(tmp_path / "a.yaml")
+
+    args = optimize.parse_args(argv(tmp_path / "x.yaml"))
+    scen, cc, cfgs, _, paper, base = optimize.setup(args)
+    cfg, nominal, spec, settle = scen["scenario1"]
+    loss = jax.jit(lambda th, pr: cost.loss(cfgs, cc, pr, optimize.to_gains(th, base))[0])
+    flights = [(training.problem(cfg, cc, nominal, spec, settle, 0, 2, paper,
+                                 start=training.TRAIN_OFFSET + 2 * s),) for s in range(4)]
+    theta = [{k: np.asarray(v) for k, v in h["theta"].items()} for h in hist]
+    for s, h in enumerate(hist):
+        assert h["loss"] == pytest.approx(float(loss(theta[s], flights[s])), rel=1e-9)
+    assert all(hist[s]["loss"] != pytest.approx(float(loss(theta[s], flights[0])), rel=1e-6)
+               for s in (1, 2, 3))
+    # the start is the best point at step 0; step 1 is accepted iff it beats it on step 1's flights
+    start_on_1 = float(loss(theta[0], flights[1]))
+    assert hist[1]["accepted"] == (hist[1]["loss"] <= (1 + optimize.REJECT) * start_on_1)
+    prov = yaml.safe_load((tmp_path / fname.format("a")).read_text())["provenance"]
+    assert prov["resample"] and prov["train_flights"] == [training.TRAIN_OFFSET,
+                                                          training.TRAIN_OFFSET + 8]
+
+    assert _interrupt_then_resume(argv(tmp_path / "b.yaml"), monkeypatch) == rc
+    a, b = load_gains(tmp_path / fname.format("a")), load_gains(tmp_path / fname.format("b"))
+    for name in a._fields:
+        np.testing.assert_array_equal(np.asarray(getattr(a, name)), np.asarray(getattr(b, name)))
+    assert [h["loss"] for h in hist] == [h["loss"] for h in _history(tmp_path / "b.yaml")]
+
+
 def test_resume_refuses_a_different_run(tmp_path):
     optimize.main(_argv(tmp_path / "a.yaml", 2))
     with pytest.raises(ValueError, match="different run.*lr"):

@@ -149,6 +149,10 @@ def parse_args(argv=None) -> argparse.Namespace:
                    help="monitor flights per scenario, disjoint from training and validation: "
                         "the result is the accepted step of lowest loss on them (an early stop); "
                         "0: the step of lowest training loss")
+    p.add_argument("--resample", action="store_true",
+                   help="fresh training flights at every step (the next --seeds of the scheme; "
+                        "the best point is judged again on them) instead of one fixed set; "
+                        "first-order optimizers only")
     p.add_argument("--seed", type=int, default=0, help="base seed of the sweep's seed scheme")
     p.add_argument("--horizon", type=float, default=25.0, help="flight length [s]")
     p.add_argument("--settle", type=float, default=10.0, help="start of the late window [s]")
@@ -247,6 +251,12 @@ def check_args(args) -> None:
         if getattr(args, name) > training.MAX_FLIGHTS:
             raise ValueError(f"{flag(name)} must be at most {training.MAX_FLIGHTS}, got "
                              f"{getattr(args, name)}")
+    if args.resample and args.optimizer in curvature.METHODS:
+        raise ValueError(f"--resample needs a first-order --optimizer ({', '.join(OPTIMIZERS)}), "
+                         f"not {args.optimizer}: its curvature would mix the flights of two steps")
+    if args.resample and args.steps * args.seeds > training.MAX_FLIGHTS:
+        raise ValueError(f"--resample: --steps x --seeds must be at most {training.MAX_FLIGHTS}, "
+                         f"got {args.steps * args.seeds}")
     if args.validate >= training.TRAIN_OFFSET:
         raise ValueError(f"--validate must be below {training.TRAIN_OFFSET} (training flights "
                          f"start there)")
@@ -303,7 +313,7 @@ RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "ho
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
-            "tune_cross", "law", "mode", "monitor")
+            "tune_cross", "law", "mode", "monitor", "resample")
 
 
 def run_id(args) -> dict:
@@ -371,11 +381,35 @@ def start(method: curvature.Method, theta, flights: int) -> tuple:
     return whole_on((theta, method.init(theta), theta), flights)
 
 
-def tune(args, cfgs, cc, problems, base, monitor=()):
+def resampler(args, scen, cc, paper):
+    """`--resample`: step → that step's training problems (`training.train_start`); None
+    without it."""
+    if not args.resample:
+        return None
+    return lambda step: _problems(args, scen, cc, paper, args.seeds,
+                                  training.train_start(step, args.seeds))
+
+
+def step_problems(draw, step: int, problems, meta: dict, best_theta, cfgs, cc, base):
+    """The problems step `step` trains on: `problems` without resampling (`draw` None) and at
+    step 0; else the step's own flights, `draw(step)`, with the best point's loss and
+    divergences in `meta` flown again on them (a forward pass), so that the safeguard compares
+    the step with it on common flights."""
+    if draw is None or step == 0:
+        return problems
+    problems = draw(step)
+    if meta["best"] is not None:
+        (val, aux), _ = curvature.value(best_theta, problems,
+                                        curvature.Objective(cfgs, cc, to_gains), base)
+        meta["best"].update(loss=float(val), n_div=int(aux["n_diverged"]))
+    return problems
+
+
+def tune(args, cfgs, cc, problems, base, monitor=(), draw=None):
     """The safeguarded descent; returns (θ, meta, wall time [s]): the best point, or with
     `monitor` problems the accepted point of lowest loss on them (`meta["early"]`, an early stop:
     each accepted step's point is also flown on the monitor flights, `monitor_loss` in its
-    history entry)."""
+    history entry). `draw` (`resampler`), where given, gives each step its own problems."""
     out = Path(args.out)
     ckpt = out.with_name(out.name + ".ckpt.npz")
     method = make_method(args, cfgs, cc, base, problems)
@@ -393,6 +427,7 @@ def tune(args, cfgs, cc, problems, base, monitor=()):
     t0 = time.perf_counter()
     for step in bar:
         theta = tree[0]
+        problems = step_problems(draw, step, problems, meta, tree[2], cfgs, cc, base)
         tree, meta = descent_step(tree, meta, vg, update, problems, args.regrow)
         h = meta["history"][-1]
         if monitor and h["accepted"]:
@@ -443,7 +478,8 @@ def main(argv=None) -> int:
     args = parse_args(argv)
     scen, cc, cfgs, problems, paper, base = setup(args)
     monitor = monitor_problems(args, scen, cc, paper)
-    theta, meta, wall = tune(args, cfgs, cc, problems, base, monitor)
+    theta, meta, wall = tune(args, cfgs, cc, problems, base, monitor,
+                             resampler(args, scen, cc, paper))
     out = Path(args.out)
     if args.history:
         write_atomic(args.history, json.dumps(meta["history"], indent=1))
@@ -468,7 +504,8 @@ def main(argv=None) -> int:
     provenance = dict(
         run_id(args), validate=args.validate,
         gate_scenario=list(args.gate_scenario),
-        train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET + args.seeds],
+        train_flights=[training.TRAIN_OFFSET,
+                       training.train_start(meta["step"] if args.resample else 1, args.seeds)],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=chosen["step"],
         loss_start=h0["loss"], loss_best=hb["loss"],
         monitor_flights=[training.MONITOR_OFFSET, training.MONITOR_OFFSET + args.monitor],

@@ -6,9 +6,13 @@ validation flights are flights 0 … N−1 of the same scheme: disjoint from tra
 `python -m tuning.sweep --seed S --seeds N` (same spec, horizon, scenario) re-flies them exactly.
 Monitor flights (`--monitor`, an early stop) are flights `MONITOR_OFFSET + i`, disjoint from both.
 
-The draws are fixed for the whole run (common random numbers): every step is judged on the same
-flights, so the safeguard's "worse than the best point" is a statement about the gains, not about
-a new batch of turbulence. Generalisation is checked where it matters, on the validation flights.
+By default the draws are fixed for the whole run (common random numbers): every step is judged on
+the same flights, so the safeguard's "worse than the best point" is a statement about the gains,
+not about a new batch of turbulence. With `--resample`, step s trains on flights
+`train_start(s, seeds)` + i instead, fresh at every step (stochastic gradient descent on the spec's
+distribution, which a fixed batch lets the descent overfit), and the safeguard judges the best
+point again on each step's flights, so that its comparisons stay between gains on common flights.
+Generalisation is checked where it matters, on the validation flights.
 
 The failure is put inside the horizon: where the spec's onset t_fail can fall outside
 [settle, settle + ONSET_SPAN·(horizon − settle)] (or the scenario's nominal onset does), it is
@@ -30,6 +34,12 @@ TRAIN_OFFSET = 1 << 30  # training flights are sweep flights TRAIN_OFFSET + i: d
 MONITOR_OFFSET = 3 << 29  # monitor flights (`--monitor`) MONITOR_OFFSET + i: disjoint from both
 MAX_FLIGHTS = MONITOR_OFFSET - TRAIN_OFFSET  # training or monitor flights per scenario, at most
 ONSET_SPAN = 0.7  # the failure starts within the first 70 % of the late window
+
+
+def train_start(step: int, seeds: int, resample: bool = True) -> int:
+    """First training flight of a step: TRAIN_OFFSET, or with resampling the step's own block of
+    `seeds` flights after it."""
+    return TRAIN_OFFSET + (step * seeds if resample else 0)
 
 
 def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float):

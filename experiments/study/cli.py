@@ -8,7 +8,9 @@ on the robust problem (`problem`), in one process:
    lowest training loss picks σ0 and the λ factor for every size;
 3. the race at `--budget` flight-s per run: Adam (the tuner's default, lr 0.05), L-BFGS and LM
    (deterministic given the flights: one run each), CMA-ES with `--repeats` seeds, and each
-   CMA-ES seed handing over to Adam after `--handoff` of the budget (`cma+adam`);
+   CMA-ES seed handing over to Adam after `--handoff` of the budget (`cma+adam`), and Adam on
+   fresh training flights at every step (`adam-resample`, `tuning.optimize --resample`; not in
+   the default set);
 4. the judge: each run's final incumbent flies the validation gate (`tuning.gate.fly`, the sat and
    tanh laws, the held-out flights), and the diagnostics (conditioning of JᵀJ at the start and at
    the best point found, the gradient's spread over flight draws).
@@ -35,8 +37,9 @@ from experiments.study.runners import CMARun, HandoffRun, TunerRun, race
 from tuning import curvature, gate, optimize
 from tuning.io import write_atomic
 
-METHODS = ("adam", "lbfgs", "lm", "cma", "cma+adam")
-NAMES = {"adam": "Adam (lr 0.05)", "lbfgs": "L-BFGS", "lm": "Levenberg-Marquardt"}
+METHODS = ("adam", "lbfgs", "lm", "cma", "cma+adam", "adam-resample")
+NAMES = {"adam": "Adam (lr 0.05)", "lbfgs": "L-BFGS", "lm": "Levenberg-Marquardt",
+         "adam-resample": "Adam, fresh flights per step"}
 
 
 def parse_args(argv=None) -> argparse.Namespace:
@@ -52,7 +55,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--seed", type=int, default=0, help="base seed of the flights")
     ap.add_argument("--sizes", type=int, nargs="+", default=[16, 28], choices=(16, 28),
                     help="problem sizes: 16 variables, 28 with --tune-filters")
-    ap.add_argument("--methods", nargs="+", default=list(METHODS), choices=METHODS)
+    ap.add_argument("--methods", nargs="+", default=list(METHODS[:-1]), choices=METHODS)
     ap.add_argument("--budget", type=float, default=38400.0, help="budget per run [flight-s]")
     ap.add_argument("--repeats", type=int, default=3, help="CMA-ES seeds 0..N-1")
     ap.add_argument("--handoff", type=float, default=0.5,
@@ -172,6 +175,8 @@ def run_size(args, n_vars: int, cma_choice) -> dict:
     single = lambda x: fns.forward(x)[0]  # noqa: E731
     runs = [TunerRun(NAMES[m], p, m, rho["rho"]) for m in ("adam", "lbfgs", "lm")
             if m in args.methods]
+    if "adam-resample" in args.methods:
+        runs += [TunerRun(NAMES["adam-resample"], p, "adam", rho["rho"], resample=True)]
     if "cma" in args.methods:
         runs += [CMARun(f"CMA-ES seed {s}", p, fns.population, single, s, sigma0, lam)
                  for s in range(args.repeats)]

@@ -15,7 +15,9 @@ def _style(r, i: int) -> dict:
     if isinstance(r, CMARun):
         return dict(color="tab:orange", lw=1.2, ls=("-", "--", ":", "-.")[i % 4], marker=".", ms=3)
     colors = {"adam": "tab:blue", "lbfgs": "tab:green", "lm": "tab:purple"}
-    return dict(color=colors.get(getattr(r, "kind", ""), "tab:gray"), lw=2.0, marker="o", ms=3)
+    color = "tab:cyan" if getattr(r, "draw", None) else colors.get(getattr(r, "kind", ""),
+                                                                   "tab:gray")
+    return dict(color=color, lw=2.0, marker="o", ms=3)
 
 
 def plot(parts: dict, path, title: str) -> None:

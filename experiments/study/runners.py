@@ -58,11 +58,18 @@ class Run:
 
 
 class TunerRun(Run):
-    """`optimize.descent_step` with `optimize.make_method(optimizer)`: the tuner's code path."""
+    """`optimize.descent_step` with `optimize.make_method(optimizer)`: the tuner's code path.
+    With `resample`, as `tuning.optimize --resample`: fresh training flights at every step, on
+    which the best point is flown again (`optimize.step_problems`); each step after the first is
+    charged two forward passes more (that one and the paper's reference on the new flights), and
+    the incumbent is the safeguard's best point, judged on the latest flights."""
 
-    def __init__(self, name, p, optimizer: str, rho: dict, lr=0.05, clip=1.0, x0=None):
+    def __init__(self, name, p, optimizer: str, rho: dict, lr=0.05, clip=1.0, x0=None,
+                 resample: bool = False):
         super().__init__(name, p.x0 if x0 is None else np.asarray(x0))
         self.kind, self.rho, self.F, self.problems = optimizer, rho, p.forward_flight_s, p.train
+        self.p, self.draw = p, optimize.resampler(
+            types.SimpleNamespace(**{**vars(p.args), "resample": resample}), p.scen, p.cc, p.paper)
         args = types.SimpleNamespace(optimizer=optimizer, lr=lr, clip=clip, mode="reverse")
         self.method = optimize.make_method(args, p.cfgs, p.cc, p.base, p.train)
         self.tree = optimize.start(self.method, p.unravel(jnp.asarray(self.x0)), p.args.seeds)
@@ -71,16 +78,22 @@ class TunerRun(Run):
         self.next_cost = first * self.F  # then: what its last step cost
 
     def step(self, timer=time.perf_counter) -> None:
-        before = self.tree[1]
+        before, p, fresh = self.tree[1], self.p, self.draw is not None and self.meta["step"] > 0
         t0 = timer()
+        self.problems = optimize.step_problems(self.draw, self.meta["step"], self.problems,
+                                               self.meta, self.tree[2], p.cfgs, p.cc, p.base)
         self.tree, self.meta = optimize.descent_step(self.tree, self.meta, self.method.vg,
                                                      self.method.update, self.problems)
         jax.block_until_ready(self.tree)
         dt = timer() - t0
         self.meta["step"] += 1
         h = self.meta["history"][-1]
-        charge = budget.step_cost(self.kind, before, self.tree[1], self.rho, self.F)
-        if self.meta["best"] is not None and self.meta["best"]["loss"] < self.best_loss:
+        charge = budget.step_cost(self.kind, before, self.tree[1], self.rho, self.F) \
+            + 2 * self.F * fresh
+        if self.draw is not None:  # losses on different flights: the safeguard's best point
+            self.best_loss = self.meta["best"]["loss"]
+            self.best_x = np.asarray(ravel_pytree(self.tree[2])[0])
+        elif self.meta["best"] is not None and self.meta["best"]["loss"] < self.best_loss:
             self.best_loss = self.meta["best"]["loss"]
             self.best_x = np.asarray(ravel_pytree(self.tree[2])[0])
         self._record(charge, dt, h["loss"], accepted=h["accepted"], scale=h["scale"],
