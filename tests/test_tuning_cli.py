@@ -137,9 +137,15 @@ def test_resample_trains_each_step_on_its_own_flights_and_resumes_bit_for_bit(tm
         assert h["loss"] == pytest.approx(float(loss(theta[s], flights[s])), rel=1e-9)
     assert all(hist[s]["loss"] != pytest.approx(float(loss(theta[s], flights[0])), rel=1e-6)
                for s in (1, 2, 3))
-    # the start is the best point at step 0; step 1 is accepted iff it beats it on step 1's flights
-    start_on_1 = float(loss(theta[0], flights[1]))
-    assert hist[1]["accepted"] == (hist[1]["loss"] <= (1 + optimize.REJECT) * start_on_1)
+    # each step is compared with the best point so far, flown on that step's flights
+    best = None
+    for s, h in enumerate(hist):
+        if best is not None:
+            assert h["best_loss"] == pytest.approx(float(loss(theta[best], flights[s])),
+                                                   rel=1e-9)
+            assert h["accepted"] == (h["loss"] <= (1 + optimize.REJECT) * h["best_loss"])
+        if h["accepted"] and (best is None or h["loss"] < h["best_loss"]):
+            best = s
     prov = yaml.safe_load((tmp_path / fname.format("a")).read_text())["provenance"]
     assert prov["resample"] and prov["train_flights"] == [training.TRAIN_OFFSET,
                                                           training.TRAIN_OFFSET + 8]

@@ -295,6 +295,7 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
                      or (val <= (1 + REJECT) * best["loss"] and n_div <= best["n_div"]))
     meta["history"].append(dict(
         step=meta["step"], loss=val, n_diverged=n_div, accepted=ok, scale=meta["scale"],
+        best_loss=None if best is None else best["loss"],  # what the step was compared with
         rel_margin=[float(x) for x in aux["rel_margin"]],
         **{k: float(v) for k, v in aux.items() if k not in ("rel_margin", "n_diverged")},
         theta={k: np.asarray(v).tolist() for k, v in theta.items()}))
@@ -504,8 +505,8 @@ def main(argv=None) -> int:
     provenance = dict(
         run_id(args), validate=args.validate,
         gate_scenario=list(args.gate_scenario),
-        train_flights=[training.TRAIN_OFFSET,
-                       training.train_start(meta["step"] if args.resample else 1, args.seeds)],
+        train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET
+                       + args.seeds * (meta["step"] if args.resample else 1)],
         validation_flights=[0, args.validate], steps=meta["step"], best_step=chosen["step"],
         loss_start=h0["loss"], loss_best=hb["loss"],
         monitor_flights=[training.MONITOR_OFFSET, training.MONITOR_OFFSET + args.monitor],

@@ -36,10 +36,10 @@ MAX_FLIGHTS = MONITOR_OFFSET - TRAIN_OFFSET  # training or monitor flights per s
 ONSET_SPAN = 0.7  # the failure starts within the first 70 % of the late window
 
 
-def train_start(step: int, seeds: int, resample: bool = True) -> int:
-    """First training flight of a step: TRAIN_OFFSET, or with resampling the step's own block of
-    `seeds` flights after it."""
-    return TRAIN_OFFSET + (step * seeds if resample else 0)
+def train_start(step: int, seeds: int) -> int:
+    """First training flight of step `step` with resampling: its own block of `seeds` flights
+    after TRAIN_OFFSET (step 0's are the fixed draws')."""
+    return TRAIN_OFFSET + step * seeds
 
 
 def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float):

@@ -90,11 +90,9 @@ class TunerRun(Run):
         h = self.meta["history"][-1]
         charge = budget.step_cost(self.kind, before, self.tree[1], self.rho, self.F) \
             + 2 * self.F * fresh
-        if self.draw is not None:  # losses on different flights: the safeguard's best point
-            self.best_loss = self.meta["best"]["loss"]
-            self.best_x = np.asarray(ravel_pytree(self.tree[2])[0])
-        elif self.meta["best"] is not None and self.meta["best"]["loss"] < self.best_loss:
-            self.best_loss = self.meta["best"]["loss"]
+        best = self.meta["best"]  # resampled: losses on other flights, the safeguard's best
+        if best is not None and (self.draw is not None or best["loss"] < self.best_loss):
+            self.best_loss = best["loss"]
             self.best_x = np.asarray(ravel_pytree(self.tree[2])[0])
         self._record(charge, dt, h["loss"], accepted=h["accepted"], scale=h["scale"],
                      n_diverged=h["n_diverged"])
