@@ -443,3 +443,50 @@ def test_frontier_refuses_a_negative_cross_weight_before_flying(capsys):
     status, err = _cli_in_process(frontier.main, ["--cross", "1,-0.5", "--seeds", "1"], capsys)
     assert (status, err) == (2, ["error: --chain and --lead must be positive, --cross "
                                  "non-negative, all finite; --seeds at least 1"])
+
+
+# --- target_search: CMA-ES on the issue's own criterion -------------------------------------------
+
+
+def test_target_search_round_trips_every_searched_gain_through_its_log_vector():
+    from experiments import target_search
+
+    g = paper_gains()._replace(lead=1.5, cross=0.5)
+    x = target_search.to_x(g)
+    assert x.shape == (6 + 3 + 6 + 1 + 12 + 1 + 1,)
+    back = target_search.to_gains(x, g)
+    for f in target_search.FIELDS:
+        np.testing.assert_allclose(np.asarray(getattr(back, f)), np.asarray(getattr(g, f)),
+                                   rtol=1e-12)
+    assert math.isclose(target_search.to_gains(x + np.log(2.0), g).eps, 2.0 * g.eps)
+
+
+def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
+    """On four flights per scenario: a set at 0.4× the paper's error that passes everything scores
+    0.4; one that also chatters 2.5× in scenario 2 (shortfall 2.5/2 − 1 = 0.25 in each of U2–U4),
+    loses one scenario-3 flight more than the paper's (0.05) and saturates 0.07 where the paper's
+    gains saturate 0.01 (allowed 0.03: (0.07 − 0.01 − 0.02) / 0.02 = 2) scores 0.4 + 10 · 2.8."""
+    from dobjax import scenarios
+    from experiments import frontier, target_search
+
+    cfgs = {s: scenarios.get(s, horizon=2.0, disc="sat")[0] for s in frontier.SCENARIOS}
+    rms, tilt, keep = [1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0], [0, 0, 0, 0]
+    paper = _flights(rms, tilt, [1.0] * 4, [0.01] * 4, keep)
+    good = _flights(0.4 * np.array(rms), tilt, [1.0] * 4, [0.01] * 4, keep)
+    m = {s: {"paper": paper, "good": good, "bad": good} for s in cfgs}
+    m["scenario2"]["bad"] = _flights(0.4 * np.array(rms), tilt, [2.5] * 4, [0.01] * 4, keep)
+    m["scenario3"]["bad"] = _flights(0.4 * np.array(rms), tilt, [1.0] * 4, [0.07] * 4,
+                                     [0, 0, 0, 1])
+    assert math.isclose(target_search.score(frontier.judge("good", m, cfgs)), 0.4)
+    bad = frontier.judge("bad", m, cfgs)
+    assert math.isclose(target_search.violation(bad), 3 * 0.25 + 0.05 + 2.0)
+    assert math.isclose(target_search.score(bad), 0.4 + 10 * 2.8)
+    m["scenario1"]["bad"] = _flights(rms, tilt, [1.0] * 4, [0.01] * 4, [1, 1, 1, 1])
+    assert target_search.score(frontier.judge("bad", m, cfgs)) == target_search.WORST
+
+
+def test_target_search_refuses_the_sweeps_seed_before_flying(capsys):
+    from experiments import target_search
+
+    status, err = _cli_in_process(target_search.main, ["--search-seed", "0"], capsys)
+    assert status == 2 and err[0].startswith("error: --seeds takes three positive integers")

@@ -1,0 +1,181 @@
+"""CMA-ES on issue 9's own criterion: the gate's checks and the scenario-1 target, no smooth loss.
+
+    python -m experiments.target_search [--gains FILE] [--seeds 48,16,96] [--horizon 50]
+                                        [--sigma0 0.1] [--popsize 12] [--generations 18]
+                                        [--search-seed 1] [--out results/target_search]
+
+The tuner descends a smooth surrogate on a few training flights; this asks the question the issue
+asks, directly. Each candidate is `--gains` with every tuned gain (k, l, L_d, ε, the command
+filters, the actuator lead and eq (56)'s cross weight: 30 log-variables) moved by CMA-ES, flown
+beside the paper's gains on the same `--seeds` flights of scenarios 1, 2 and 3 (50 s, sat law,
+the sweep's driver), and scored as `experiments.frontier.judge` judges a set:
+
+    score = max(late RMS mean, late RMS p99 in scenario 1, × the paper's) + 10 · violation,
+
+the violation summing every shortfall against the gate's checks at the tuner's limits and the
+issue's targets: each flight lost in scenario 1, each flight lost beyond the paper's in
+scenarios 2 and 3 (0.05 each), each chattering ratio above 2×, the saturated time above the
+paper's + 0.02 (per 0.02), the p95 tilt above 1.2× the paper's, a tilt or bound check failed.
+A score below 0.5 meets the target on the search flights and passes every check there.
+
+The search flies flights 0 … N−1 of the seed scheme's base seed `--search-seed` (default 1): none
+of them is a flight of the sweeps, the gate or the frontier (base seed 0), so that the best point
+can be judged again on flights it was not chosen on (`python -m experiments.frontier --gains
+OUT/best.yaml --chain 1 --lead 1 --cross 1`, then the gate). Each generation is appended to
+OUT/log.jsonl; OUT/state.pkl lets an interrupted run go on (`--resume`); OUT/best.yaml holds the
+lowest-scoring point so far, its search figures in its provenance.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import pickle
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from dobjax import paper_gains, scenarios
+from dobjax.params import Gains
+from experiments.frontier import SCENARIOS, TILT_P95, TRACKING, judge
+from experiments.sensitivity import _factors, fly
+from tuning.gains_io import resolve_gains, save_gains
+from tuning.io import cli_errors, write_atomic
+
+FIELDS = ("k", "l", "Ld", "eps", "a", "lead", "cross")  # the searched gains, in log space
+LOST_PRICE = 0.05  # violation per flight lost beyond the paper's (scenarios 2 and 3)
+PENALTY = 10.0  # score per unit of violation: any infeasible point scores worse than the paper
+WORST = 1e3  # the score of a point whose figures are not finite
+
+
+def to_x(g: Gains) -> np.ndarray:
+    return np.concatenate([np.log(np.ravel(np.asarray(getattr(g, f), float))) for f in FIELDS])
+
+
+def to_gains(x, base: Gains) -> Gains:
+    out, i = {}, 0
+    for f in FIELDS:
+        shape = np.shape(getattr(base, f))
+        n = int(np.prod(shape))
+        v = np.exp(np.asarray(x[i:i + n], float)).reshape(shape)
+        out[f], i = (float(v) if shape == () else v), i + n
+    return base._replace(**out)
+
+
+def violation(r: dict) -> float:
+    """How far a `judge` result is from passing every gate check and the issue's non-tracking
+    targets (0: all pass)."""
+    v = 0.0
+    for s, f in r["scenarios"].items():
+        v += f["lost"] if s == "scenario1" else LOST_PRICE * max(0, f["lost"] - f["paper_lost"])
+        v += sum(max(0.0, c / 2.0 - 1.0) for c in f["chatter"])
+        if f["sat"][0] is not None and s == "scenario3":
+            v += max(0.0, (f["sat"][0] - f["sat"][1] - 0.02) / 0.02)
+        if s != "scenario2" and np.isfinite(f["tilt_p95"]):
+            v += max(0.0, f["tilt_p95"] / TILT_P95 - 1.0)
+    v += 0.5 * sum(1 for fail in r["gate"] if fail.endswith(("tilt", "bounds")))
+    return v + (1.0 if "scenario1" not in r["scenarios"] else 0.0)
+
+
+def score(r: dict) -> float:
+    s1 = r["scenarios"].get("scenario1")
+    track = max(s1["rms_mean"], s1["rms_p99"]) if s1 else math.nan
+    v = track + PENALTY * violation(r)
+    return float(v) if math.isfinite(v) else WORST
+
+
+class Flights:
+    """The search flights of each scenario, with the paper's metrics on them flown once."""
+
+    def __init__(self, seeds: dict, horizon: float, seed: int):
+        self.seeds, self.horizon, self.seed = seeds, horizon, seed
+        self.cfgs = {s: scenarios.get(s, horizon=horizon, disc="sat")[0] for s in SCENARIOS}
+        self.paper = {s: fly(s, {"paper": None}, n, horizon, seed)["paper"]
+                      for s, n in seeds.items()}
+
+    def judge(self, sets: dict) -> dict:
+        """{name: judge result} of gain sets {name: Gains}."""
+        m = {s: {"paper": self.paper[s]} | fly(s, sets, n, self.horizon, self.seed)
+             for s, n in self.seeds.items()}
+        return {k: judge(k, m, self.cfgs) for k in sets}
+
+
+def summary(r: dict) -> dict:
+    """The figures one log line keeps of a judge result."""
+    s = r["scenarios"]
+    return dict(gate=r["gate"], targets=r["targets"], **{
+        name: dict(lost=f["lost"], paper_lost=f["paper_lost"],
+                   rms=[round(f["rms_mean"], 4), round(f["rms_p99"], 4)],
+                   chatter=[round(c, 3) for c in f["chatter"]],
+                   sat=[None if x is None else round(x, 4) for x in f["sat"]],
+                   tilt_p95=round(f["tilt_p95"], 3)) for name, f in s.items()})
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m experiments.target_search",
+                                 description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--gains", default="results/tuning/tuned_gains.yaml",
+                    help="the start: 'paper' or a gains YAML file")
+    ap.add_argument("--seeds", type=_factors, default=[48, 16, 96], metavar="N1,N2,N3",
+                    help="search flights of scenarios 1, 2, 3")
+    ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s]")
+    ap.add_argument("--sigma0", type=float, default=0.1, help="CMA-ES's initial step (log)")
+    ap.add_argument("--popsize", type=int, default=12, help="candidates per generation")
+    ap.add_argument("--generations", type=int, default=18, help="generations after the start")
+    ap.add_argument("--search-seed", type=int, default=1,
+                    help="base seed of the search flights (the sweeps and the gate use 0)")
+    ap.add_argument("--out", default="results/target_search", help="folder")
+    ap.add_argument("--resume", action="store_true", help="go on from OUT/state.pkl")
+    args = ap.parse_args(argv)
+    seeds = [int(n) for n in args.seeds]
+    if (len(seeds) != 3 or min(seeds) < 1 or any(n != f for n, f in zip(seeds, args.seeds))
+            or not args.sigma0 > 0 or args.popsize < 2 or args.generations < 0
+            or args.search_seed == 0):
+        raise ValueError("--seeds takes three positive integers, --sigma0 > 0, --popsize >= 2, "
+                         "--generations >= 0, --search-seed not 0 (the sweeps' seed)")
+    import cma
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    base = resolve_gains(args.gains, paper_gains())
+    state = out / "state.pkl"
+    if args.resume:
+        with open(state, "rb") as fh:
+            es, best, done = pickle.load(fh)
+    else:
+        es = cma.CMAEvolutionStrategy(to_x(base), args.sigma0,
+                                      {"seed": 1, "popsize": args.popsize, "verbose": -9})
+        best, done = None, -1
+    flights = Flights(dict(zip(SCENARIOS, seeds)), args.horizon, args.search_seed)
+    for gen in range(done + 1, args.generations + 1):
+        t0 = time.time()
+        X = [to_x(base)] if gen == 0 else es.ask()
+        results = flights.judge({str(i): to_gains(x, base) for i, x in enumerate(X)})
+        f = [score(results[str(i)]) for i in range(len(X))]
+        if gen:
+            es.tell(X, f)
+        i = int(np.argmin(f))
+        line = dict(generation=gen, wall_s=round(time.time() - t0, 1), best=f[i],
+                    scores=[round(v, 4) for v in f], **summary(results[str(i)]))
+        if best is None or f[i] < best["score"]:
+            best = dict(line, score=f[i], x=np.asarray(X[i]).tolist())
+            save_gains(out / "best.yaml", to_gains(X[i], base), provenance=dict(
+                command="python -m experiments.target_search " + " ".join(
+                    sys.argv[1:] if argv is None else argv),
+                start=args.gains, search_seed=args.search_seed, seeds=seeds,
+                horizon=args.horizon, score=f[i], generation=gen, search=summary(results[str(i)])))
+        with open(out / "log.jsonl", "a") as fh:
+            fh.write(json.dumps(line) + "\n")
+        write_atomic(state, pickle.dumps((es, best, gen)))
+        print(f"generation {gen}: best {f[i]:.4f} (so far {best['score']:.4f}), "
+              f"{line['wall_s']} s", flush=True)
+    print(json.dumps({k: v for k, v in best.items() if k != "x"}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli_errors(main))
