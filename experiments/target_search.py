@@ -22,8 +22,9 @@ The search flies flights 0 … N−1 of the seed scheme's base seed `--search-se
 of them is a flight of the sweeps, the gate or the frontier (base seed 0), so that the best point
 can be judged again on flights it was not chosen on (`python -m experiments.frontier --gains
 OUT/best.yaml --chain 1 --lead 1 --cross 1`, then the gate). Each generation is appended to
-OUT/log.jsonl; OUT/state.pkl lets an interrupted run go on (`--resume`); OUT/best.yaml holds the
-lowest-scoring point so far, its search figures in its provenance.
+OUT/log.jsonl; OUT/state.pkl lets an interrupted run go on (`--resume`, the same flags but
+`--generations`); OUT/best.yaml holds the lowest-scoring point so far, its search figures in its
+provenance.
 """
 
 from __future__ import annotations
@@ -143,9 +144,13 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     base = resolve_gains(args.gains, paper_gains())
     state = out / "state.pkl"
+    run = dict(gains=args.gains, seeds=seeds, horizon=args.horizon, sigma0=args.sigma0,
+               popsize=args.popsize, search_seed=args.search_seed)
     if args.resume:
         with open(state, "rb") as fh:
-            es, best, done = pickle.load(fh)
+            es, best, done, was = pickle.load(fh)
+        if was != run:
+            raise ValueError(f"{state} is a run of other flags ({was}); resume it with those")
     else:
         es = cma.CMAEvolutionStrategy(to_x(base), args.sigma0,
                                       {"seed": 1, "popsize": args.popsize, "verbose": -9})
@@ -170,7 +175,7 @@ def main(argv=None) -> int:
                 horizon=args.horizon, score=f[i], generation=gen, search=summary(results[str(i)])))
         with open(out / "log.jsonl", "a") as fh:
             fh.write(json.dumps(line) + "\n")
-        write_atomic(state, pickle.dumps((es, best, gen)))
+        write_atomic(state, pickle.dumps((es, best, gen, run)))
         print(f"generation {gen}: best {f[i]:.4f} (so far {best['score']:.4f}), "
               f"{line['wall_s']} s", flush=True)
     print(json.dumps({k: v for k, v in best.items() if k != "x"}, indent=1))

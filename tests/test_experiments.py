@@ -490,3 +490,21 @@ def test_target_search_refuses_the_sweeps_seed_before_flying(capsys):
 
     status, err = _cli_in_process(target_search.main, ["--search-seed", "0"], capsys)
     assert status == 2 and err[0].startswith("error: --seeds takes three positive integers")
+
+
+def test_target_search_resumes_only_the_run_its_state_holds(tmp_path, capsys):
+    import pickle
+
+    import cma
+
+    from experiments import target_search
+
+    es = cma.CMAEvolutionStrategy(target_search.to_x(paper_gains()), 0.1, {"verbose": -9})
+    run = dict(gains="paper", seeds=[48, 16, 96], horizon=50.0, sigma0=0.1, popsize=6,
+               search_seed=1)
+    (tmp_path / "state.pkl").write_bytes(pickle.dumps((es, None, 0, run)))
+    status, err = _cli_in_process(target_search.main, ["--gains", "paper", "--resume", "--out",
+                                                       str(tmp_path)], capsys)
+    assert status == 2 and len(err) == 1
+    assert err[0].startswith(f"error: {tmp_path / 'state.pkl'} is a run of other flags")
+    assert "'popsize': 6" in err[0]
