@@ -41,12 +41,14 @@ import numpy as np
 
 from dobjax import paper_gains, scenarios
 from dobjax.params import Gains
-from experiments.frontier import SCENARIOS, TILT_P95, TRACKING, judge
+from experiments.frontier import SCENARIOS, TILT_P95, judge
 from experiments.sensitivity import _factors, fly
+from tuning import optimize
+from tuning.cost import CostConfig
 from tuning.gains_io import resolve_gains, save_gains
 from tuning.io import cli_errors, write_atomic
 
-FIELDS = ("k", "l", "Ld", "eps", "a", "lead", "cross")  # the searched gains, in log space
+FIELDS = optimize.TUNED + ("a", "lead", "cross")  # the searched gains, in log space
 LOST_PRICE = 0.05  # violation per flight lost beyond the paper's (scenarios 2 and 3)
 PENALTY = 10.0  # score per unit of violation: any infeasible point scores worse than the paper
 WORST = 1e3  # the score of a point whose figures are not finite
@@ -66,15 +68,16 @@ def to_gains(x, base: Gains) -> Gains:
     return base._replace(**out)
 
 
-def violation(r: dict) -> float:
-    """How far a `judge` result is from passing every gate check and the issue's non-tracking
-    targets (0: all pass)."""
+def violation(r: dict, limits: CostConfig = CostConfig()) -> float:
+    """How far a `judge` result is from passing every gate check at `limits` (the tuner's
+    defaults, as `judge` checks) and the issue's non-tracking targets (0: all pass)."""
     v = 0.0
     for s, f in r["scenarios"].items():
         v += f["lost"] if s == "scenario1" else LOST_PRICE * max(0, f["lost"] - f["paper_lost"])
-        v += sum(max(0.0, c / 2.0 - 1.0) for c in f["chatter"])
-        if f["sat"][0] is not None and s == "scenario3":
-            v += max(0.0, (f["sat"][0] - f["sat"][1] - 0.02) / 0.02)
+        v += sum(max(0.0, c / limits.max_chatter - 1.0) for c in f["chatter"])
+        if f["sat"][0] is not None and s == "scenario3":  # the scenario with motor limits
+            excess = f["sat"][0] - f["sat"][1] - limits.max_saturation
+            v += max(0.0, excess / limits.max_saturation)
         if s != "scenario2" and np.isfinite(f["tilt_p95"]):
             v += max(0.0, f["tilt_p95"] / TILT_P95 - 1.0)
     v += 0.5 * sum(1 for fail in r["gate"] if fail.endswith(("tilt", "bounds")))

@@ -485,10 +485,12 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     assert target_search.score(frontier.judge("bad", m, cfgs)) == target_search.WORST
 
 
-def test_target_search_refuses_the_sweeps_seed_before_flying(capsys):
+def test_target_search_refuses_the_sweeps_seed_before_flying(tmp_path, capsys):
     from experiments import target_search
 
-    status, err = _cli_in_process(target_search.main, ["--search-seed", "0"], capsys)
+    status, err = _cli_in_process(target_search.main, [
+        "--search-seed", "0", "--seeds", "1,1,1", "--horizon", "12", "--generations", "0",
+        "--out", str(tmp_path)], capsys)  # small: a broken check flies little
     assert status == 2 and err[0].startswith("error: --seeds takes three positive integers")
 
 
@@ -503,8 +505,9 @@ def test_target_search_resumes_only_the_run_its_state_holds(tmp_path, capsys):
     run = dict(gains="paper", seeds=[48, 16, 96], horizon=50.0, sigma0=0.1, popsize=6,
                search_seed=1)
     (tmp_path / "state.pkl").write_bytes(pickle.dumps((es, None, 0, run)))
-    status, err = _cli_in_process(target_search.main, ["--gains", "paper", "--resume", "--out",
-                                                       str(tmp_path)], capsys)
+    argv = ["--gains", "paper", "--seeds", "1,1,1", "--horizon", "12", "--generations", "0",
+            "--resume", "--out", str(tmp_path)]  # small: a broken check flies little
+    status, err = _cli_in_process(target_search.main, argv, capsys)
     assert status == 2 and len(err) == 1
     assert err[0].startswith(f"error: {tmp_path / 'state.pkl'} is a run of other flags")
     assert "'popsize': 6" in err[0]
