@@ -2,7 +2,8 @@
 
     python -m experiments.target_search [--gains FILE] [--seeds 48,16,96] [--horizon 50]
                                         [--sigma0 0.1] [--popsize 12] [--generations 18]
-                                        [--search-seed 1] [--out results/target_search]
+                                        [--search-seed 1] [--lost-budget paper|FILE]
+                                        [--lost-margin 0] [--out results/target_search]
 
 The tuner descends a smooth surrogate on a few training flights; this asks the question the issue
 asks, directly. Each candidate is `--gains` with every tuned gain (k, l, L_d, ε, the command
@@ -17,6 +18,12 @@ issue's targets: each flight lost in scenario 1, each flight lost beyond the pap
 scenarios 2 and 3 (0.05 each), each chattering ratio above 2×, the saturated time above the
 paper's + 0.02 (per 0.02), the p95 tilt above 1.2× the paper's, a tilt or bound check failed.
 A score below 0.5 meets the target on the search flights and passes every check there.
+
+`--lost-budget FILE` prices the flights lost in scenarios 2 and 3 beyond those FILE's gains lose
+instead of the paper's, less `--lost-margin` flights: a search for a point that beats FILE (the
+headline, say) in scenario 1 without losing more flights elsewhere. The margin stands against
+the selection: among some hundred candidates the best one's count on the search flights is low
+partly by chance.
 
 The search flies flights 0 … N−1 of the seed scheme's base seed `--search-seed` (default 1): none
 of them is a flight of the sweeps, the gate or the frontier (base seed 0), so that the best point
@@ -68,12 +75,17 @@ def to_gains(x, base: Gains) -> Gains:
     return base._replace(**out)
 
 
-def violation(r: dict, limits: CostConfig = CostConfig()) -> float:
+def violation(r: dict, limits: CostConfig = CostConfig(), allowed: dict | None = None) -> float:
     """How far a `judge` result is from passing every gate check at `limits` (the tuner's
-    defaults, as `judge` checks) and the issue's non-tracking targets (0: all pass)."""
+    defaults, as `judge` checks) and the issue's non-tracking targets (0: all pass); `allowed`
+    {scenario: flights} replaces the paper's lost flights as the budget of scenarios 2 and 3."""
     v = 0.0
     for s, f in r["scenarios"].items():
-        v += f["lost"] if s == "scenario1" else LOST_PRICE * max(0, f["lost"] - f["paper_lost"])
+        if s == "scenario1":
+            v += f["lost"]
+        else:
+            budget = f["paper_lost"] if allowed is None else allowed[s]
+            v += LOST_PRICE * max(0, f["lost"] - budget)
         v += sum(max(0.0, c / limits.max_chatter - 1.0) for c in f["chatter"])
         if f["sat"][0] is not None and s == "scenario3":  # the scenario with motor limits
             excess = f["sat"][0] - f["sat"][1] - limits.max_saturation
@@ -84,21 +96,28 @@ def violation(r: dict, limits: CostConfig = CostConfig()) -> float:
     return v + (1.0 if "scenario1" not in r["scenarios"] else 0.0)
 
 
-def score(r: dict) -> float:
+def score(r: dict, allowed: dict | None = None) -> float:
     s1 = r["scenarios"].get("scenario1")
     track = max(s1["rms_mean"], s1["rms_p99"]) if s1 else math.nan
-    v = track + PENALTY * violation(r)
+    v = track + PENALTY * violation(r, allowed=allowed)
     return float(v) if math.isfinite(v) else WORST
 
 
 class Flights:
-    """The search flights of each scenario, with the paper's metrics on them flown once."""
+    """The search flights of each scenario, with the paper's metrics on them flown once, and the
+    flights each scenario may lose (`allowed`): those the paper's gains, or `budget` gains, lose
+    there, less `margin`."""
 
-    def __init__(self, seeds: dict, horizon: float, seed: int):
+    def __init__(self, seeds: dict, horizon: float, seed: int, budget: Gains | None = None,
+                 margin: int = 0):
         self.seeds, self.horizon, self.seed = seeds, horizon, seed
         self.cfgs = {s: scenarios.get(s, horizon=horizon, disc="sat")[0] for s in SCENARIOS}
         self.paper = {s: fly(s, {"paper": None}, n, horizon, seed)["paper"]
                       for s, n in seeds.items()}
+        ref = self.paper if budget is None else {
+            s: fly(s, {"budget": budget}, n, horizon, seed)["budget"] for s, n in seeds.items()}
+        self.allowed = {s: int(np.sum(ref[s]["diverged"])) - margin for s in seeds
+                        if s != "scenario1"}  # scenario 1 may lose none
 
     def judge(self, sets: dict) -> dict:
         """{name: judge result} of gain sets {name: Gains}."""
@@ -132,23 +151,32 @@ def main(argv=None) -> int:
     ap.add_argument("--generations", type=int, default=18, help="generations after the start")
     ap.add_argument("--search-seed", type=int, default=1,
                     help="base seed of the search flights (the sweeps and the gate use 0)")
+    ap.add_argument("--lost-budget", default="paper",
+                    help="'paper' or a gains file: whose lost flights bound those of scenarios 2 "
+                         "and 3")
+    ap.add_argument("--lost-margin", type=int, default=0,
+                    help="flights fewer than the budget's that each of them may lose")
     ap.add_argument("--out", default="results/target_search", help="folder")
     ap.add_argument("--resume", action="store_true", help="go on from OUT/state.pkl")
     args = ap.parse_args(argv)
     seeds = [int(n) for n in args.seeds]
     if (len(seeds) != 3 or min(seeds) < 1 or any(n != f for n, f in zip(seeds, args.seeds))
             or not args.sigma0 > 0 or args.popsize < 2 or args.generations < 0
-            or args.search_seed == 0):
+            or args.search_seed == 0 or args.lost_margin < 0):
         raise ValueError("--seeds takes three positive integers, --sigma0 > 0, --popsize >= 2, "
-                         "--generations >= 0, --search-seed not 0 (the sweeps' seed)")
+                         "--generations >= 0, --search-seed not 0 (the sweeps' seed), "
+                         "--lost-margin >= 0")
     import cma
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     base = resolve_gains(args.gains, paper_gains())
+    budget = None if args.lost_budget == "paper" else resolve_gains(args.lost_budget)
     state = out / "state.pkl"
     run = dict(gains=args.gains, seeds=seeds, horizon=args.horizon, sigma0=args.sigma0,
                popsize=args.popsize, search_seed=args.search_seed)
+    if args.lost_budget != "paper" or args.lost_margin:  # the runs before these flags: as they were
+        run.update(lost_budget=args.lost_budget, lost_margin=args.lost_margin)
     if args.resume:
         with open(state, "rb") as fh:
             es, best, done, was = pickle.load(fh)
@@ -158,12 +186,13 @@ def main(argv=None) -> int:
         es = cma.CMAEvolutionStrategy(to_x(base), args.sigma0,
                                       {"seed": 1, "popsize": args.popsize, "verbose": -9})
         best, done = None, -1
-    flights = Flights(dict(zip(SCENARIOS, seeds)), args.horizon, args.search_seed)
+    flights = Flights(dict(zip(SCENARIOS, seeds)), args.horizon, args.search_seed,
+                      budget, args.lost_margin)
     for gen in range(done + 1, args.generations + 1):
         t0 = time.time()
         X = [to_x(base)] if gen == 0 else es.ask()
         results = flights.judge({str(i): to_gains(x, base) for i, x in enumerate(X)})
-        f = [score(results[str(i)]) for i in range(len(X))]
+        f = [score(results[str(i)], flights.allowed) for i in range(len(X))]
         if gen:
             es.tell(X, f)
         i = int(np.argmin(f))
@@ -174,8 +203,10 @@ def main(argv=None) -> int:
             save_gains(out / "best.yaml", to_gains(X[i], base), provenance=dict(
                 command="python -m experiments.target_search " + " ".join(
                     sys.argv[1:] if argv is None else argv),
-                start=args.gains, search_seed=args.search_seed, seeds=seeds,
-                horizon=args.horizon, score=f[i], generation=gen, search=summary(results[str(i)])))
+                start=args.gains, lost_budget=args.lost_budget, lost_margin=args.lost_margin,
+                search_seed=args.search_seed, seeds=seeds,
+                horizon=args.horizon, allowed=flights.allowed, score=f[i], generation=gen,
+                search=summary(results[str(i)])))
         with open(out / "log.jsonl", "a") as fh:
             fh.write(json.dumps(line) + "\n")
         write_atomic(state, pickle.dumps((es, best, gen, run)))
