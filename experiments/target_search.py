@@ -106,7 +106,7 @@ def score(r: dict, allowed: dict | None = None) -> float:
 class Flights:
     """The search flights of each scenario, with the paper's metrics on them flown once, and the
     flights each scenario may lose (`allowed`): those the paper's gains, or `budget` gains, lose
-    there, less `margin`."""
+    there, less `margin` (and none fewer than none)."""
 
     def __init__(self, seeds: dict, horizon: float, seed: int, budget: Gains | None = None,
                  margin: int = 0):
@@ -116,7 +116,7 @@ class Flights:
                       for s, n in seeds.items()}
         ref = self.paper if budget is None else {
             s: fly(s, {"budget": budget}, n, horizon, seed)["budget"] for s, n in seeds.items()}
-        self.allowed = {s: int(np.sum(ref[s]["diverged"])) - margin for s in seeds
+        self.allowed = {s: max(0, int(np.sum(ref[s]["diverged"])) - margin) for s in seeds
                         if s != "scenario1"}  # scenario 1 may lose none
 
     def judge(self, sets: dict) -> dict:
