@@ -466,8 +466,8 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     0.4; one that also chatters 2.5× in scenario 2 (shortfall 2.5/2 − 1 = 0.25 in each of U2–U4),
     loses one scenario-3 flight more than the paper's (0.05) and saturates 0.07 where the paper's
     gains saturate 0.01 (allowed 0.03: (0.07 − 0.01 − 0.02) / 0.02 = 2) scores 0.4 + 10 · 2.8.
-    With a budget of 3 lost flights in scenario 3 its lost flight is free; with −2 (a start that
-    loses none, less a margin of 2) it costs 3 × 0.05."""
+    With a budget of 3 lost flights in scenario 3 its lost flight is free; with 1 it is free as
+    well, and with 0 it costs 0.05 again."""
     from dobjax import scenarios
     from experiments import frontier, target_search
 
@@ -483,7 +483,7 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     bad = frontier.judge("bad", m, cfgs)
     assert math.isclose(target_search.violation(bad), 3 * 0.25 + 0.05 + 2.0)
     assert math.isclose(target_search.score(bad), 0.4 + 10 * 2.8)
-    for lost, cost in ((3, 0.0), (-2, 0.15)):
+    for lost, cost in ((3, 0.0), (1, 0.0), (0, 0.05)):
         allowed = {"scenario2": 0, "scenario3": lost}
         assert math.isclose(target_search.violation(bad, allowed=allowed), 0.75 + cost + 2.0)
     m["scenario1"]["bad"] = _flights(rms, tilt, [1.0] * 4, [0.01] * 4, [1, 1, 1, 1])
