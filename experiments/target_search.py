@@ -103,6 +103,13 @@ def score(r: dict, allowed: dict | None = None) -> float:
     return float(v) if math.isfinite(v) else WORST
 
 
+def allowance(ref: dict, margin: int) -> dict:
+    """{scenario: flights it may lose} for scenarios 2 and 3 (scenario 1 may lose none): those the
+    reference per-flight metrics {scenario: metrics} lose, less `margin`, and never below none."""
+    return {s: max(0, int(np.sum(m["diverged"])) - margin) for s, m in ref.items()
+            if s != "scenario1"}
+
+
 class Flights:
     """The search flights of each scenario, with the paper's metrics on them flown once, and the
     flights each scenario may lose (`allowed`): those the paper's gains, or `budget` gains, lose
@@ -116,8 +123,7 @@ class Flights:
                       for s, n in seeds.items()}
         ref = self.paper if budget is None else {
             s: fly(s, {"budget": budget}, n, horizon, seed)["budget"] for s, n in seeds.items()}
-        self.allowed = {s: max(0, int(np.sum(ref[s]["diverged"])) - margin) for s in seeds
-                        if s != "scenario1"}  # scenario 1 may lose none
+        self.allowed = allowance(ref, margin)
 
     def judge(self, sets: dict) -> dict:
         """{name: judge result} of gain sets {name: Gains}."""
@@ -174,9 +180,8 @@ def main(argv=None) -> int:
     budget = None if args.lost_budget == "paper" else resolve_gains(args.lost_budget)
     state = out / "state.pkl"
     run = dict(gains=args.gains, seeds=seeds, horizon=args.horizon, sigma0=args.sigma0,
-               popsize=args.popsize, search_seed=args.search_seed)
-    if args.lost_budget != "paper" or args.lost_margin:  # the runs before these flags: as they were
-        run.update(lost_budget=args.lost_budget, lost_margin=args.lost_margin)
+               popsize=args.popsize, search_seed=args.search_seed, lost_budget=args.lost_budget,
+               lost_margin=args.lost_margin)
     if args.resume:
         with open(state, "rb") as fh:
             es, best, done, was = pickle.load(fh)

@@ -490,6 +490,16 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     assert target_search.score(frontier.judge("bad", m, cfgs)) == target_search.WORST
 
 
+def test_target_search_allows_the_reference_losses_less_the_margin_never_below_none():
+    from experiments import target_search
+
+    ref = {"scenario1": {"diverged": np.array([False, True])},
+           "scenario2": {"diverged": np.array([True, False, False])},
+           "scenario3": {"diverged": np.array([True] * 86 + [False] * 298)}}
+    assert target_search.allowance(ref, 0) == {"scenario2": 1, "scenario3": 86}
+    assert target_search.allowance(ref, 3) == {"scenario2": 0, "scenario3": 83}
+
+
 def test_target_search_refuses_the_sweeps_seed_before_flying(tmp_path, capsys):
     from experiments import target_search
 
