@@ -5,8 +5,10 @@
                                    [--out results/frontier]
 
 Each set is `--gains` (default the headline tuned gains) with its H2–H4 chain scaled by F (each
-filter's ω_n, same damping: `sensitivity.scaled`), the actuator lead L (docs/lead.md) and eq (56)'s
-cross weight c (docs/cross.md): every F × L × c. The paper's gains and every set fly the same
+filter's ω_n, same damping: `sensitivity.scaled`), its actuator lead (docs/lead.md) by L and its
+weight of eq (56)'s cross term (docs/cross.md) by c: every F × L × c, so that `--chain 1 --lead 1
+--cross 1` flies the file's gains as they are. (Before 2026-12-24 L and c replaced the file's own
+values; the two agree for gains with lead and cross weight 1, such as the Adam run's.) The paper's gains and every set fly the same
 `--seeds` flights of scenarios 1, 2 and 3 (the sweep's draws of the default spec, sat law, through
 `tuning.montecarlo.run`). Each set is then judged in each scenario by the validation gate's own
 checks at the tuner's default limits (`tuning.gate.checks`: divergence, tilt, chattering,
@@ -43,9 +45,11 @@ TILT_P95 = 1.2  # p95 of the max tilt, × the paper's, in the sweeps of scenario
 
 
 def grid(g: Gains, chain, leads, crosses) -> dict:
-    """{name: gains}: `g` with the H2–H4 chain × F, lead L and cross weight c, every combination."""
-    return {f"chain x{f:g}, L {L:g}, c {c:g}":
-            scaled(g, "a", slice(1, 4), f)._replace(lead=float(L), cross=float(c))
+    """{name: gains}: `g` with the H2–H4 chain × F, its lead × L and its cross weight × c, every
+    combination."""
+    return {f"chain x{f:g}, L x{L:g}, c x{c:g}":
+            scaled(g, "a", slice(1, 4), f)._replace(lead=float(L) * g.lead,
+                                                    cross=float(c) * g.cross)
             for f, L, c in itertools.product(chain, leads, crosses)}
 
 
@@ -151,9 +155,9 @@ def main(argv=None) -> int:
     ap.add_argument("--chain", type=_factors, default=[1, 1.15, 1.3, 1.45, 1.6],
                     metavar="F1,F2,...", help="factors of the H2-H4 filters' natural frequency")
     ap.add_argument("--lead", type=_factors, default=[1, 1.5], metavar="L1,...",
-                    help="actuator lead ratios (docs/lead.md)")
+                    help="factors of the gains' actuator lead (docs/lead.md)")
     ap.add_argument("--cross", type=_factors, default=[1, 0.5], metavar="C1,...",
-                    help="weights of eq (56)'s cross term (docs/cross.md)")
+                    help="factors of the gains' weight of eq (56)'s cross term (docs/cross.md)")
     ap.add_argument("--seeds", type=int, default=128, help="flights per scenario")
     ap.add_argument("--horizon", type=float, default=50.0, help="flight length [s]")
     ap.add_argument("--out", default="results/frontier", help="folder")

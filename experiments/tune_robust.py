@@ -1,15 +1,18 @@
-"""The README's headline: robust tuning over scenarios 1–3, gated, with figures.
+"""Robust tuning over scenarios 1–3, gated, with figures: the Adam run behind the headline.
 
     python -m experiments.tune_robust [--out DIR] [--preset NAME] [--plots-only] [TUNER FLAGS ...]
 
-Runs `python -m tuning.optimize` with the flags of `PRESETS[NAME]` (default `headline`; `16var`
-and `field-tanh` reproduce the README's earlier candidates; any extra flag is passed on and
-overrides them) and `--out DIR/tuned_gains.yaml --history DIR/history.json`, then
-draws from what it wrote:
-`cost_curve.png` (training loss, objective and each penalty per step), `gate.png` (the validation
-gate's figures, paper vs tuned, per scenario, `sat` law) and, per scenario, `SCEN_flight0.png`
-(validation flight 0 flown with both gain sets: position errors, attitude, controls).
-`--plots-only` redraws the figures from DIR without tuning. DIR defaults to results/tuning.
+Runs `python -m tuning.optimize` with the flags of `PRESETS[NAME]` (default `adam`: the run of
+results/tuning_adam, the headline until 2026-12-24 and one end of today's, results/tuning/run.sh;
+`16var` and `field-tanh` reproduce the README's earlier candidates; any extra flag is passed on
+and overrides them) and `--out DIR/tuned_gains.yaml --history DIR/history.json`,
+then draws from what it wrote:
+`cost_curve.png` (training loss, objective and each penalty per step; only where DIR holds a
+history), `gate.png` (the validation gate's figures, paper vs tuned, per scenario, `sat` law) and,
+per scenario, `SCEN_flight0.png` (validation flight 0 flown with both gain sets: position errors,
+attitude, controls). `--plots-only` draws the figures from DIR without tuning: the headline's,
+`--plots-only --out results/tuning`, come so from the gate's one-step run on its gains.
+DIR defaults to results/tuning_adam.
 """
 
 from __future__ import annotations
@@ -38,13 +41,13 @@ FIELD_TANH = ["--scenario", "scenario1", "--scenario", "scenario2", "--scenario"
               "--tune-filters", "--chatter-margin", "0.1", "--saturation-margin", "0.5",
               "--regrow", "1.19", "--seeds", "8", "--horizon", "25", "--steps", "60",
               "--validate", "512"]
-# The headline (results/tuning): the same, trained on the sat law that the gate judges
-HEADLINE = FIELD_TANH + ["--law", "sat"]
+# The Adam run (results/tuning_adam): the same, trained on the sat law that the gate judges
+ADAM = FIELD_TANH + ["--law", "sat"]
 # The headline before it (results/tuning_16var): scenarios 1 and 2, 16 variables, scenario 3 in
 # the gate only
 SIXTEEN = ["--scenario", "scenario1", "--scenario", "scenario2", "--seeds", "8", "--horizon", "25",
            "--steps", "60", "--validate", "512", "--gate-scenario", "scenario3"]
-PRESETS = {"headline": HEADLINE, "16var": SIXTEEN, "field-tanh": FIELD_TANH}
+PRESETS = {"adam": ADAM, "16var": SIXTEEN, "field-tanh": FIELD_TANH}
 PENALTIES = ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation")
 
 
@@ -119,10 +122,10 @@ def flight_figures(prov: dict, paper, tuned, out: Path):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="results/tuning", help="output folder")
+    ap.add_argument("--out", default="results/tuning_adam", help="output folder")
     ap.add_argument("--plots-only", action="store_true", help="only redraw the figures")
-    ap.add_argument("--preset", choices=PRESETS, default="headline",
-                    help="tuner flags: the headline's (default) or an earlier candidate's")
+    ap.add_argument("--preset", choices=PRESETS, default="adam",
+                    help="tuner flags: the Adam run's (default) or an earlier candidate's")
     args, tuner_flags = ap.parse_known_args(argv)
     out = Path(args.out)
     gains_file, history = out / "tuned_gains.yaml", out / "history.json"
@@ -135,7 +138,8 @@ def main(argv=None) -> int:
         raise ValueError(f"{gains_file}: no tuned gains to plot (the gate rejected them, or "
                          f"the tuner has not run)")
     prov = yaml.safe_load(gains_file.read_text())["provenance"]
-    cost_curve(json.loads(history.read_text()), out / "cost_curve.png")
+    if history.is_file():
+        cost_curve(json.loads(history.read_text()), out / "cost_curve.png")
     gate_figure(prov["validation"], out / "gate.png")
     flight_figures(prov, resolve_gains("paper"), load_gains(gains_file), out)
     return 0

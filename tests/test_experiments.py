@@ -256,14 +256,14 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
 
 def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
     """Each preset of `experiments.tune_robust` parses as a tuner command line (flags exist, values
-    pass `check_args`); the headline trains on scenarios 1–3 with the filters free and the sat law,
+    pass `check_args`); the Adam run trains on scenarios 1–3 with the filters free and the sat law,
     the 16-variable one gates on scenario 3 without training on it."""
     from experiments import tune_robust
     from tuning import optimize
 
     args = {name: optimize.parse_args(flags + ["--out", str(tmp_path / "g.yaml")])
             for name, flags in tune_robust.PRESETS.items()}
-    head = args["headline"]
+    head = args["adam"]
     assert head.scenario == ["scenario1", "scenario2", "scenario3"] and head.law == "sat"
     assert head.tune_filters and head.saturation_margin == 0.5
     assert vars(args["field-tanh"]) == vars(head) | {"law": "tanh"}
@@ -381,17 +381,22 @@ def _flights(rms, tilt, chatter, sat, diverged, margin=1.0):
 
 
 def test_frontier_grid_flies_every_chain_lead_and_cross_combination():
+    """The factors scale the file's own lead and cross weight (1.2 × 1.5, 0.8 × 0.5), and factors
+    of 1 fly the file's gains as they are."""
     from experiments import frontier
 
-    g = paper_gains()
+    g = paper_gains()._replace(lead=1.2, cross=0.8)
     sets = frontier.grid(g, [1.0, 2.0], [1.0, 1.5], [0.5])
-    assert list(sets) == ["chain x1, L 1, c 0.5", "chain x1, L 1.5, c 0.5",
-                          "chain x2, L 1, c 0.5", "chain x2, L 1.5, c 0.5"]
-    a0, s = np.asarray(g.a), sets["chain x2, L 1.5, c 0.5"]
+    assert list(sets) == ["chain x1, L x1, c x0.5", "chain x1, L x1.5, c x0.5",
+                          "chain x2, L x1, c x0.5", "chain x2, L x1.5, c x0.5"]
+    a0, s = np.asarray(g.a), sets["chain x2, L x1.5, c x0.5"]
     np.testing.assert_allclose(s.a[1:4], a0[1:4] * [4.0, 2.0])  # ω_n × 2, same damping
     np.testing.assert_allclose(s.a[[0, 4, 5]], a0[[0, 4, 5]])
-    assert (s.lead, s.cross) == (1.5, 0.5)
+    assert math.isclose(s.lead, 1.8) and math.isclose(s.cross, 0.4)
     np.testing.assert_allclose(s.k, g.k)
+    same = frontier.grid(g, [1.0], [1.0], [1.0])["chain x1, L x1, c x1"]
+    for f in ("k", "l", "Ld", "a", "eps", "lead", "cross"):
+        np.testing.assert_array_equal(np.asarray(getattr(same, f)), np.asarray(getattr(g, f)))
 
 
 def test_frontier_judges_each_set_by_the_gates_checks_and_the_issues_targets():
@@ -526,3 +531,32 @@ def test_target_search_resumes_only_the_run_its_state_holds(tmp_path, capsys):
     assert status == 2 and len(err) == 1
     assert err[0].startswith(f"error: {tmp_path / 'state.pkl'} is a run of other flags")
     assert "'popsize': 6" in err[0]
+
+
+# --- blend: a gain set between two others ---------------------------------------------------------
+
+
+def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, capsys):
+    """Written by its CLI: t = ½ gives √(g_A g_B) gain by gain (k1: √(2 · 8) = 4; ε: √(0.1 · 0.4)
+    = 0.2; lead: √(4 · 1) = 2, B leaving it out for the paper's 1), t = 0 gives A, t = 1 gives B."""
+    from experiments import blend
+    from tuning.gains_io import load_gains
+
+    a = paper_gains()._replace(k=np.r_[2.0, paper_gains().k[1:]], eps=0.1, lead=4.0)
+    b = paper_gains()._replace(k=np.r_[8.0, paper_gains().k[1:]], eps=0.4)
+    save_gains(tmp_path / "a.yaml", a)
+    save_gains(tmp_path / "b.yaml", b)
+    out = tmp_path / "half.yaml"
+    argv = [str(tmp_path / "a.yaml"), str(tmp_path / "b.yaml"), "--t", "0.5", "--out", str(out)]
+    assert blend.main(argv) == 0
+    half = load_gains(out)
+    assert math.isclose(half.k[0], 4.0, rel_tol=1e-12) and math.isclose(half.eps, 0.2, rel_tol=1e-12)
+    assert math.isclose(half.lead, 2.0, rel_tol=1e-12)
+    np.testing.assert_allclose(half.a, paper_gains().a, rtol=1e-12)
+    for t, want in ((0.0, a), (1.0, b)):
+        g = blend.blend(a, b, t)
+        for f in ("k", "l", "Ld", "a", "eps", "lead", "cross"):
+            np.testing.assert_allclose(np.asarray(getattr(g, f)), np.asarray(getattr(want, f)),
+                                       rtol=1e-12)
+    status, err = _cli_in_process(blend.main, argv[:2] + ["--t", "1.5", "--out", str(out)], capsys)
+    assert (status, err) == (2, ["error: --t must lie in [0, 1], got 1.5"])
