@@ -270,6 +270,26 @@ def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
     assert args["16var"].gate_scenario == ["scenario3"] and not args["16var"].tune_filters
 
 
+def test_tune_robust_draws_a_gate_runs_figures_without_a_history(tmp_path):
+    """`--plots-only` on a folder that holds a gains file from the gate's one-step run and no
+    history (the headline's folder): the gate's bars and the flight figures, no cost curve."""
+    from experiments import tune_robust
+    from tuning import gate, training, uncertainty
+
+    entries = uncertainty.load_spec(uncertainty.DEFAULT_SPEC)
+    cfg, nominal, spec, settle = training.scenario_spec("scenario1", entries, 2.0, 1e-3, 1.0,
+                                                        law="sat")
+    report = {"scenario1": gate.fly(cfg, nominal, spec, paper_gains(), paper_gains(), 2, 0,
+                                    settle)}
+    save_gains(tmp_path / "tuned_gains.yaml", paper_gains(), dict(
+        spec=str(uncertainty.DEFAULT_SPEC), vary=[], scenario=["scenario1"], horizon=2.0,
+        dt=1e-3, settle=1.0, seed=0, validation=report))
+    assert tune_robust.main(["--plots-only", "--out", str(tmp_path)]) == 0
+    drawn = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert drawn == ["gate.png"] + [f"scenario1_flight0_{w}.png"
+                                    for w in ("attitude", "controls", "position")]
+
+
 def test_divergence_causes_authority_is_the_failed_rotors_share_of_the_hover_thrust():
     """The hover wrench U = (m g, 0, 0, 0) puts m g / 4 on each rotor of the simulator's mixer, so
     ρ = λ T_max / (m g / 4) is 1 exactly where the failed rotor at its limit carries its share;
