@@ -8,13 +8,13 @@ Each set is `--gains` (default the headline tuned gains) with its H2–H4 chain 
 filter's ω_n, same damping: `sensitivity.scaled`), its actuator lead (docs/lead.md) by L and its
 weight of eq (56)'s cross term (docs/cross.md) by c: every F × L × c, so that `--chain 1 --lead 1
 --cross 1` flies the file's gains as they are. (Before 2026-12-24 L and c replaced the file's own
-values; the two agree for gains with lead and cross weight 1, such as the Adam run's.) The paper's gains and every set fly the same
-`--seeds` flights of scenarios 1, 2 and 3 (the sweep's draws of the default spec, sat law, through
-`tuning.montecarlo.run`). Each set is then judged in each scenario by the validation gate's own
-checks at the tuner's default limits (`tuning.gate.checks`: divergence, tilt, chattering,
-saturation, bound conditions), and by the issue's targets beside them: late RMS position error in
-scenario 1, mean and p99, ≤ 0.5× the paper's; p95 of the max tilt ≤ 1.2× the paper's in scenarios 1
-and 3 (the issue's two sweeps), over the flights neither gain set lost.
+values; the two agree for gains with lead and cross weight 1, such as the Adam run's.) The paper's
+gains and every set fly the same `--seeds` flights of scenarios 1, 2 and 3 (the sweep's draws of the
+default spec, sat law, through `tuning.montecarlo.run`). Each set is then judged in each scenario by
+the validation gate's own checks at the tuner's default limits (`tuning.gate.checks`: divergence,
+tilt, chattering, saturation, bound conditions), and by the issue's targets beside them: late RMS
+position error in scenario 1, mean and p99, ≤ 0.5× the paper's; p95 of the max tilt ≤ 1.2× the
+paper's in scenarios 1 and 3 (the issue's two sweeps), over the flights neither gain set lost.
 
 Writes OUT/frontier.md (one row per set: its figures and every check it fails) and
 OUT/frontier.png (scenario 1's late RMS p99 ratio against scenario 3's divergences as a ratio to

@@ -570,7 +570,8 @@ def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, c
     argv = [str(tmp_path / "a.yaml"), str(tmp_path / "b.yaml"), "--t", "0.5", "--out", str(out)]
     assert blend.main(argv) == 0
     half = load_gains(out)
-    assert math.isclose(half.k[0], 4.0, rel_tol=1e-12) and math.isclose(half.eps, 0.2, rel_tol=1e-12)
+    assert math.isclose(half.k[0], 4.0, rel_tol=1e-12)
+    assert math.isclose(half.eps, 0.2, rel_tol=1e-12)
     assert math.isclose(half.lead, 2.0, rel_tol=1e-12)
     np.testing.assert_allclose(half.a, paper_gains().a, rtol=1e-12)
     for t, want in ((0.0, a), (1.0, b)):
