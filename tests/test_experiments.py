@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from dobjax import paper_gains
+from dobjax.params import Gains
 from experiments import metrics, scenario1, scenario2
 from tuning.gains_io import save_gains
 from tuning.io import cli_errors
@@ -415,7 +416,7 @@ def test_frontier_grid_flies_every_chain_lead_and_cross_combination():
     assert math.isclose(s.lead, 1.8) and math.isclose(s.cross, 0.4)
     np.testing.assert_allclose(s.k, g.k)
     same = frontier.grid(g, [1.0], [1.0], [1.0])["chain x1, L x1, c x1"]
-    for f in ("k", "l", "Ld", "a", "eps", "lead", "cross"):
+    for f in Gains._fields:
         np.testing.assert_array_equal(np.asarray(getattr(same, f)), np.asarray(getattr(g, f)))
 
 
@@ -576,7 +577,7 @@ def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, c
     np.testing.assert_allclose(half.a, paper_gains().a, rtol=1e-12)
     for t, want in ((0.0, a), (1.0, b)):
         g = blend.blend(a, b, t)
-        for f in ("k", "l", "Ld", "a", "eps", "lead", "cross"):
+        for f in Gains._fields:
             np.testing.assert_allclose(np.asarray(getattr(g, f)), np.asarray(getattr(want, f)),
                                        rtol=1e-12)
     status, err = _cli_in_process(blend.main, argv[:2] + ["--t", "1.5", "--out", str(out)], capsys)
