@@ -49,7 +49,7 @@ def main(argv=None) -> int:
     from tuning import montecarlo, sweep, uncertainty
 
     cfg, nominal, gains = scenarios.get(args.scenario, horizon=args.horizon)
-    spec, _ = uncertainty.active(uncertainty.load_spec(sweep.DEFAULT_SPEC), cfg)
+    spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
     settle = args.horizon / 2
     print(f"# {jax.devices()[0].device_kind} x{jax.device_count()} ({os.cpu_count()} cores), "
           f"jax {jax.__version__}, {args.scenario}, {args.horizon:g} s flights, dt {cfg.dt:g} s, "

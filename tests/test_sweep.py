@@ -142,7 +142,7 @@ def _assert_same_flights(one, other):
     """Draws and flags identical, metrics to float64 rounding (see the sharded test)."""
     assert len(one) == len(other)
     exact = ["flight", "gains", "diverged"] + [c for c, _, _ in uncertainty.columns(
-        uncertainty.active(uncertainty.load_spec(sweep.DEFAULT_SPEC), dobjax.Config())[0])]
+        uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), dobjax.Config())[0])]
     for r1, r2 in zip(one, other, strict=True):
         assert [r1[c] for c in exact] == [r2[c] for c in exact]
         a = np.array([float(r1[c]) for c in flight_metrics.METRICS])
@@ -361,7 +361,7 @@ def test_sampling_statistics():
 
 
 def test_cli_overrides():
-    base = uncertainty.load_spec(sweep.DEFAULT_SPEC)
+    base = uncertainty.load_spec(uncertainty.DEFAULT_SPEC)
     new = uncertainty.apply_overrides(base, ["m=normal:5%", "W6=none", "lam=uniform:0.4,0.6"])
     assert "W6" not in new and new["m"] == uncertainty.Dist("normal", 1.0, 0.05, True)
     assert new["lam"] == uncertainty.Dist("uniform", 0.4, 0.6, False)

@@ -286,3 +286,17 @@ def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_valid
     np.testing.assert_allclose(res.metrics["paper"]["max_tilt_deg"], mine["max_tilt_deg"],
                                rtol=1e-12)
     assert not np.any(div)
+
+
+def test_the_default_spec_is_recorded_relative_to_the_clone(tmp_path, monkeypatch):
+    """A record names the built-in spec from the repository root, not the machine's absolute
+    path, so `tune_robust --plots-only` reads it back in a clone anywhere; from outside the
+    repository the path stays absolute, and both load the same spec."""
+    root = uncertainty.DEFAULT_SPEC.parents[1]
+    monkeypatch.chdir(root)
+    inside = optimize.parse_args([]).spec
+    assert inside == "tuning/default_uncertainty.yaml"
+    monkeypatch.chdir(tmp_path)
+    outside = optimize.parse_args([]).spec
+    assert outside == str(uncertainty.DEFAULT_SPEC)
+    assert uncertainty.load_spec(outside) == uncertainty.load_spec(root / inside)

@@ -99,6 +99,13 @@ def prepare_folder(path, flag: str = "--out") -> Path:
     return path
 
 
+def portable(path) -> str:
+    """`path` as a record names it: relative to the working directory when it lies inside it
+    (a clone elsewhere reads the record from its own root), else absolute."""
+    path = Path(path).absolute()
+    return str(path.relative_to(Path.cwd())) if path.is_relative_to(Path.cwd()) else str(path)
+
+
 def read_yaml(path, error: type[ValueError]):
     """Parse a YAML file; unreadable or malformed → `error` with one line naming the file."""
     import yaml

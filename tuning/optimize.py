@@ -33,7 +33,7 @@ from dobjax.params import Gains, paper_gains, validate
 from dobjax.sim import whole_on
 from tuning import airframe, cost, curvature, gate, programs, training, uncertainty
 from tuning.gains_io import resolve_gains, save_gains
-from tuning.io import cli_errors, write_atomic
+from tuning.io import cli_errors, portable, write_atomic
 
 OPTIMIZERS = {"adam": optax.adam, "adamw": optax.adamw, "sgd": optax.sgd, "lion": optax.lion}
 TUNED = ("k", "l", "Ld", "eps")
@@ -213,6 +213,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = p.parse_args(argv)
     args.scenario = args.scenario or ["scenario1"]
+    args.spec = portable(args.spec)
     check_args(args)
     return args
 

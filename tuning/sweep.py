@@ -51,7 +51,6 @@ from tuning.montecarlo import BATCH, chunk_size, make_mesh, run, width
 from tuning.stats import summarize
 from tuning.sweep_figures import figures
 
-DEFAULT_SPEC = Path(__file__).with_name("default_uncertainty.yaml")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -64,7 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--seeds", type=int, default=256, help="number of flights")
     ap.add_argument("--seed", type=int, default=0, help="base seed")
     ap.add_argument("--horizon", type=float, help="flight length [s] (scenario default: 50)")
-    ap.add_argument("--spec", default=str(DEFAULT_SPEC), help="uncertainty YAML")
+    ap.add_argument("--spec", default=str(uncertainty.DEFAULT_SPEC), help="uncertainty YAML")
     ap.add_argument("--vary", action="append", metavar="NAME=KIND:VALUE",
                     help="override the spec: m=uniform:10%%, lam=uniform:0.5,0.8, W6=none")
     ap.add_argument("--settle", type=float,

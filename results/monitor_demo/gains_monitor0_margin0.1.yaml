@@ -15,7 +15,7 @@ provenance:
   date: '2026-12-22T07:04:00+00:00'
   version: 0.1.0
   scenario: [scenario1]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: paper
   airframe: null

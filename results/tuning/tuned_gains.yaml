@@ -17,7 +17,7 @@ provenance:
   date: '2026-12-24T02:00:15+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: results/tuning/blend.yaml
   airframe: null

@@ -16,7 +16,7 @@ provenance:
   scenario: [scenario1, scenario2, scenario3]
   spec: /tmp/tl145/tree/tuning/default_uncertainty.yaml
   vary: []
-  init: /work/main/results/sensitivity/headline_chain1.45_lead1.5.yaml
+  init: results/sensitivity/headline_chain1.45_lead1.5.yaml
   airframe: null
   seeds: 8
   seed: 0

@@ -16,7 +16,7 @@ provenance:
   date: '2026-12-22T09:37:22+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: results/tuning_cross/start.yaml
   airframe: null

@@ -15,7 +15,7 @@ provenance:
   date: '2026-12-14T07:05:36+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: paper
   airframe: null

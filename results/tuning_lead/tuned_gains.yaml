@@ -14,7 +14,7 @@ provenance:
   date: '2026-12-17T02:44:14+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: results/tuning/tuned_gains.yaml
   airframe: null

@@ -17,7 +17,7 @@ provenance:
   date: '2026-12-22T16:40:50+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
-  spec: /work/main/tuning/default_uncertainty.yaml
+  spec: tuning/default_uncertainty.yaml
   vary: []
   init: paper
   airframe: null

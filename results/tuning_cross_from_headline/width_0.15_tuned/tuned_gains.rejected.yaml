@@ -19,7 +19,7 @@ provenance:
   scenario: [scenario1, scenario2, scenario3]
   spec: /tmp/wz/tuning/default_uncertainty.yaml
   vary: []
-  init: /work/main/results/tuning_cross_from_headline/tuned_gains.rejected.yaml
+  init: results/tuning_cross_from_headline/tuned_gains.rejected.yaml
   airframe: null
   seeds: 8
   seed: 0
