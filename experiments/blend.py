@@ -1,21 +1,24 @@
 """A gain set on the segment between two others, in the log space the target search moves in.
 
-    python -m experiments.blend A.yaml B.yaml --t 0.25 --out FILE
+    python -m experiments.blend A.yaml B.yaml --t 0.25 [--set Ld6=4 ...] --out FILE
 
 Every tuned gain g (k, l, L_d, ε, the command filters, the actuator lead and eq (56)'s cross
 weight) becomes exp((1 − t) · log g_A + t · log g_B): A at t = 0, B at t = 1, the geometric mean
-at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). FILE's provenance
-names A, B and t; judge it as any other gains file (the gate's one-step run, the sweeps).
+at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). `--set NAME=VALUE`
+then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, lead, cross). FILE's
+provenance names A, B, t and the settings; judge it as any other gains file (the gate's one-step
+run, the sweeps).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from dobjax.params import Gains
 from experiments.target_search import to_gains, to_x
-from tuning.gains_io import resolve_gains, save_gains
+from tuning.gains_io import SCALAR_GAINS, resolve_gains, save_gains, with_gain
 from tuning.io import cli_errors
 
 
@@ -24,19 +27,40 @@ def blend(a: Gains, b: Gains, t: float) -> Gains:
     return to_gains((1.0 - t) * to_x(a) + t * to_x(b), a)
 
 
+def setting(text: str) -> tuple[str, float]:
+    """'NAME=VALUE' → (NAME, VALUE): a scalar gain's name and a positive finite value."""
+    name, _, value = text.partition("=")
+    if name not in SCALAR_GAINS:
+        raise ValueError(f"--set {text!r}: expected NAME=VALUE, NAME one of "
+                         f"{', '.join(SCALAR_GAINS)}")
+    try:
+        v = float(value)
+    except ValueError:
+        v = math.nan
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"--set {text!r}: the value must be a positive number")
+    return name, v
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m experiments.blend",
                                  description=__doc__.splitlines()[0])
     ap.add_argument("a", help="the gains at t = 0: 'paper' or a gains YAML file")
     ap.add_argument("b", help="the gains at t = 1: 'paper' or a gains YAML file")
     ap.add_argument("--t", type=float, required=True, help="where on the segment, in [0, 1]")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="then set this gain (e.g. Ld6=4; repeatable)")
     ap.add_argument("--out", required=True, help="gains YAML to write")
     args = ap.parse_args(argv)
     if not 0.0 <= args.t <= 1.0:
         raise ValueError(f"--t must lie in [0, 1], got {args.t}")
+    settings = dict(map(setting, args.set))
     g = blend(resolve_gains(args.a), resolve_gains(args.b), args.t)
+    for name, value in settings.items():
+        g = with_gain(g, name, value)
     save_gains(args.out, g, dict(command="python -m experiments.blend " + " ".join(
-        sys.argv[1:] if argv is None else argv), a=args.a, b=args.b, t=args.t))
+        sys.argv[1:] if argv is None else argv), a=args.a, b=args.b, t=args.t,
+        set=settings))
     print(f"wrote {args.out}", file=sys.stderr)
     return 0
 

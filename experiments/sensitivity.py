@@ -36,7 +36,7 @@ from dobjax import paper_gains, scenarios
 from dobjax.params import Gains
 from tuning import gate, montecarlo, training, uncertainty
 from tuning.flight_metrics import CHATTER_COLS
-from tuning.gains_io import resolve_gains
+from tuning.gains_io import SCALAR_GAINS, resolve_gains
 from tuning.io import cli_errors, write_atomic
 
 SETTLE = 10.0  # late window [s], as the sweep's
@@ -54,10 +54,7 @@ def scaled(g: Gains, field: str, index, f: float) -> Gains:
 
 def variants(g: Gains, f: float) -> dict:
     """{name: gains}: the paper's (None: taken per scenario), `g`, and each one-gain change."""
-    which = ([(f"k{i + 1}", "k", i) for i in range(6)]
-             + [(f"l{2 * i + 2}", "l", i) for i in range(3)]  # l2, l4, l6 of eqs 49, 65, 80
-             + [(f"Ld{i + 1}", "Ld", i) for i in range(6)]
-             + [("eps", "eps", None), ("lead", "lead", None), ("cross", "cross", None)]
+    which = ([(name, field, i) for name, (field, i) in SCALAR_GAINS.items()]
              + [(f"H{i + 1} w_n", "a", slice(i, i + 1)) for i in range(6)]
              + [("H2-H4 w_n", "a", slice(1, 4))])
     return {"paper": None, "as given": g} | {f"{n} x{f:g}": scaled(g, field, idx, f)

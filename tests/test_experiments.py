@@ -582,3 +582,28 @@ def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, c
                                        rtol=1e-12)
     status, err = _cli_in_process(blend.main, argv[:2] + ["--t", "1.5", "--out", str(out)], capsys)
     assert (status, err) == (2, ["error: --t must lie in [0, 1], got 1.5"])
+
+
+def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(tmp_path, capsys):
+    """`--set Ld6=4 --set l4=30` changes the sixth DOB gain (yaw) and l[1] (eq 65's l4) of the
+    blend to exactly those values and nothing else; an unknown name or a value ≤ 0 is one line,
+    exit 2, and no file."""
+    from experiments import blend
+    from tuning.gains_io import load_gains
+
+    b = paper_gains()._replace(Ld=np.full(6, 9.0), eps=0.4)
+    save_gains(tmp_path / "b.yaml", b)
+    out = tmp_path / "set.yaml"
+    assert blend.main(["paper", str(tmp_path / "b.yaml"), "--t", "0.5", "--set", "Ld6=4",
+                       "--set", "l4=30", "--out", str(out)]) == 0
+    got, want = load_gains(out), blend.blend(paper_gains(), b, 0.5)
+    np.testing.assert_allclose(got.Ld, [6.0] * 5 + [4.0], rtol=1e-12)  # √(4 · 9) = 6
+    np.testing.assert_allclose(got.l, [1.0, 30.0, 2.0], rtol=1e-12)
+    for f in set(Gains._fields) - {"Ld", "l"}:
+        np.testing.assert_array_equal(np.asarray(getattr(got, f)), np.asarray(getattr(want, f)))
+    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x"):
+        status, err = _cli_in_process(
+            blend.main, ["paper", "paper", "--t", "0", "--set", bad, "--out",
+                         str(tmp_path / "no.yaml")], capsys)
+        assert status == 2 and len(err) == 1 and repr(bad) in err[0], (bad, err)
+    assert not (tmp_path / "no.yaml").exists()

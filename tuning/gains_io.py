@@ -24,6 +24,13 @@ from dobjax.params import GAIN_SHAPES, Gains, check_gains, paper_gains
 from tuning.io import read_yaml, write_atomic
 
 KEYS = tuple(GAIN_SHAPES) + ("provenance",)
+# Each scalar gain by the name the docs and tables give it, {name: (field, index; None: a scalar
+# field)}: k1…k6, l2, l4, l6 (eqs 49, 65, 80), the DOB's L_d1…L_d6 (x, y, roll, pitch, z, yaw), ε,
+# the actuator lead (docs/lead.md) and eq (56)'s cross weight (docs/cross.md).
+SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
+                | {f"l{2 * i + 2}": ("l", i) for i in range(3)}
+                | {f"Ld{i + 1}": ("Ld", i) for i in range(6)}
+                | {name: (name, None) for name in ("eps", "lead", "cross")})
 
 
 class GainsError(ValueError):
@@ -44,6 +51,16 @@ def _plain(x):
 
 def gains_dict(gains: Gains) -> dict:
     return {name: _plain(np.asarray(getattr(gains, name), dtype=float)) for name in GAIN_SHAPES}
+
+
+def with_gain(gains: Gains, name: str, value: float) -> Gains:
+    """`gains` with the scalar gain `name` (a key of SCALAR_GAINS) set to `value`."""
+    field, index = SCALAR_GAINS[name]
+    if index is None:
+        return gains._replace(**{field: float(value)})
+    v = np.array(getattr(gains, field), dtype=float)
+    v[index] = value
+    return gains._replace(**{field: v})
 
 
 def save_gains(path, gains: Gains, provenance: dict | None = None) -> None:

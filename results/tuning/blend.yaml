@@ -2,7 +2,7 @@ k: [2.0718330003171954, 7.844253963945753, 15.89346543809171, 11.567719644462615
   2.62688877043794]
 l: [1.3318896832822291, 24.135553872887435, 2.081750868468041]
 Ld: [3.3958023196618132, 6.326091211259041, 1.8421823823042547, 3.386402689234161, 7.610668969467764,
-  8.330804804794443]
+  4.0]
 a:
 - [0.8286855228009318, 1.314521626930463]
 - [23.97374871267047, 11.740008136763413]
@@ -13,6 +13,12 @@ a:
 eps: 0.36614896061996355
 lead: 1.1171084664629678
 cross: 1.003851075345692
-provenance: {date: '2026-12-24T01:58:17+00:00', version: 0.1.0, command: python -m experiments.blend results/target_search_margin/best.yaml
-    results/tuning_adam/tuned_gains.yaml --t 0.25 --out results/tuning/blend.yaml, a: results/target_search_margin/best.yaml,
-  b: results/tuning_adam/tuned_gains.yaml, t: 0.25}
+provenance:
+  date: '2026-12-24T04:38:18+00:00'
+  version: 0.1.0
+  command: python -m experiments.blend results/target_search_margin/best.yaml results/tuning_adam/tuned_gains.yaml
+    --t 0.25 --set Ld6=4 --out results/tuning/blend.yaml
+  a: results/target_search_margin/best.yaml
+  b: results/tuning_adam/tuned_gains.yaml
+  t: 0.25
+  set: {Ld6: 4.0}
