@@ -45,7 +45,7 @@ SETTLE = 10.0  # late window [s], as the sweep's
 def scaled(g: Gains, field: str, index, f: float) -> Gains:
     """`g` with `field`[index] scaled by f; for the filters ("a", rows) each row's ω_n (a → (f² a₀,
     f a₁): same damping)."""
-    if field in ("eps", "lead", "cross"):
+    if index is None:  # a scalar field (SCALAR_GAINS)
         return g._replace(**{field: getattr(g, field) * f})
     v = np.array(getattr(g, field), dtype=float)
     v[index] *= (f * f, f) if field == "a" else f

@@ -52,7 +52,6 @@ from tuning.stats import summarize
 from tuning.sweep_figures import figures
 
 
-
 def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m tuning.sweep", description=__doc__.split("\n")[0])
     ap.add_argument("--gains", default="paper", help="'paper' or a gains YAML file")
