@@ -2,11 +2,22 @@
 # The study of noise_paths.py, variant by variant, then its table (table.md). 128 flights per
 # scenario; about 20 s per scenario-3-only variant and 70 s per variant of all three scenarios
 # on the 2-core AMD EPYC. Run from the repository root; it flies in a worktree with the patch.
+# With a second argument, --sweeps, it flies the 4096-flight sweeps of sweep_*/ instead (about
+# 25 min), into the worktree's sweep_*/: scenarios 1 and 3 with the package as it is, scenario 3
+# with the cross term on the true velocity in the worktree.
 set -euo pipefail
 WT=${1:-/tmp/cross_noise}
 git worktree add -q --detach "$WT" HEAD
 git -C "$WT" apply "$PWD/results/sensitivity/cross_noise/prototype.patch"
 cp results/sensitivity/cross_noise/{noise_paths,table}.py "$WT/"
+if [ "${2:-}" = "--sweeps" ]; then
+    S="python -m tuning.sweep --gains paper --compare results/sensitivity/cross_noise/chain1.3.yaml"
+    S="$S --seeds 4096 --horizon 50"
+    $S --scenario scenario1 --out "$WT/sweep_scenario1"
+    $S --scenario scenario3 --out "$WT/sweep_scenario3"
+    (cd "$WT" && CLEAN=cross PYTHONPATH=. $S --scenario scenario3 --out sweep_scenario3_true_cross)
+    exit 0
+fi
 cd "$WT"
 R=noise_paths.py
 PYTHONPATH=. python $R "as is" 128 all
