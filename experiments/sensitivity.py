@@ -67,10 +67,12 @@ def chain(g: Gains, factors) -> dict:
                                              for f in factors}
 
 
-def fly(name: str, gains_sets: dict, seeds: int, horizon: float, seed: int = 0) -> dict:
+def fly(name: str, gains_sets: dict, seeds: int, horizon: float, seed: int = 0,
+        **overrides) -> dict:
     """{variant: per-flight metrics} of `seeds` sweep flights of scenario `name` (sat law), of
-    the seed scheme's base seed `seed` (the sweep's: 0)."""
-    cfg, nominal, paper = scenarios.get(name, horizon=horizon, disc="sat")
+    the seed scheme's base seed `seed` (the sweep's: 0); `overrides` go to the scenario (e.g.
+    control_delay=0)."""
+    cfg, nominal, paper = scenarios.get(name, horizon=horizon, disc="sat", **overrides)
     spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
     sets = {k: (paper if v is None else v) for k, v in gains_sets.items()}
     return montecarlo.run(cfg, nominal, sets, spec, seeds, seed=seed,

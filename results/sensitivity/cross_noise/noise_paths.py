@@ -18,23 +18,17 @@ from pathlib import Path
 from tuning import io as tio
 
 tio.configure_jax()
-from dobjax import scenarios  # noqa: E402
 from experiments import sensitivity as S  # noqa: E402
-from tuning import gains_io, montecarlo, training, uncertainty  # noqa: E402
+from tuning import gains_io  # noqa: E402
 
 HERE = Path(__file__).parent
 name, n, which = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 head = gains_io.load_gains("results/tuning/tuned_gains.yaml")
 sets = {"paper": None, "head": head, "chain1.3": S.chain(head, [1.3])["H2-H4 w_n x1.3"]}
 overrides = json.loads(sys.argv[4]) if len(sys.argv) > 4 else {}
-out = {}
-for scen in (["scenario3"] if which == "s3" else ["scenario1", "scenario2", "scenario3"]):
-    cfg, nominal, paper = scenarios.get(scen, horizon=50.0, disc="sat",
-                                        **(overrides if scen == "scenario3" else {}))
-    spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
-    gs = {k: (paper if v is None else v) for k, v in sets.items()}
-    out[scen] = montecarlo.run(cfg, nominal, gs, spec, n, seed=0,
-                               settle=training.late_window(cfg, S.SETTLE)).metrics
+scens = ["scenario3"] if which == "s3" else ["scenario1", "scenario2", "scenario3"]
+out = {scen: S.fly(scen, sets, n, 50.0, **(overrides if scen == "scenario3" else {}))
+       for scen in scens}
 path = HERE / "results.pkl"
 done = pickle.loads(path.read_bytes()) if path.exists() else {}
 done[name] = out
