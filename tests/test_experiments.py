@@ -6,6 +6,7 @@ import json
 import math
 import subprocess
 import sys
+import types
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -386,6 +387,21 @@ def test_sensitivity_only_refuses_an_unknown_variant_before_flying():
 
     with pytest.raises(ValueError, match="no variant 'Ld7 x2'"):
         sensitivity.main(["--factor", "2", "--only", "Ld5,Ld7", "--seeds", "1"])
+
+
+def test_sensitivity_fly_hands_its_overrides_to_the_scenario(monkeypatch):
+    """`fly(..., control_delay=0)` builds the scenario with that override; a misspelt one is
+    refused by the scenario before anything flies."""
+    from experiments import sensitivity
+
+    seen = []
+    monkeypatch.setattr(sensitivity.montecarlo, "run",
+                        lambda cfg, *a, **k: seen.append(cfg) or types.SimpleNamespace(metrics={}))
+    sensitivity.fly("scenario3", {"paper": None}, 1, 0.1, control_delay=0)
+    sensitivity.fly("scenario3", {"paper": None}, 1, 0.1)
+    assert [c.control_delay for c in seen] == [0, 1]
+    with pytest.raises(ValueError, match="unknown scenario override 'delay'"):
+        sensitivity.fly("scenario3", {"paper": None}, 1, 0.1, delay=0)
 
 
 # --- frontier: the gate's checks and issue 9's targets on hand-made flights ------------------------
