@@ -6,7 +6,6 @@ import json
 import math
 import subprocess
 import sys
-import types
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -396,7 +395,7 @@ def test_sensitivity_fly_hands_its_overrides_to_the_scenario(monkeypatch):
 
     seen = []
     monkeypatch.setattr(sensitivity.montecarlo, "run",
-                        lambda cfg, *a, **k: seen.append(cfg) or types.SimpleNamespace(metrics={}))
+                        lambda cfg, *a, **k: seen.append(cfg) or SimpleNamespace(metrics={}))
     sensitivity.fly("scenario3", {"paper": None}, 1, 0.1, control_delay=0)
     sensitivity.fly("scenario3", {"paper": None}, 1, 0.1)
     assert [c.control_delay for c in seen] == [0, 1]
