@@ -3,10 +3,10 @@
 # d̂ + clip(τ ω (d̂ − q), ±c) in place of d̂, where q is d̂ low-passed at ω, on the channels of
 # PRED_MASK (x, y velocity; p, q rates; z velocity, yaw rate). The paper's gains (lead and cross
 # weight 1) fly without it. Each variant is one `experiments.sensitivity` run around the headline,
-# written to VARIANT.md here with its settings on the first line; 1.5–9 min each on the 2-core
-# AMD EPYC, about 75 min in all. Run from the repository root; it flies in a worktree with the
+# written to VARIANT.md here with its settings on the first line; the first three took 222 s
+# together on the 2-core AMD EPYC. Run from the repository root; it flies in a worktree with the
 # patch. With a second argument, --sweeps, it flies the 4096-flight sweeps of sweep_*/ instead
-# (about 20 min), into the worktree's sweep_*/.
+# (about 10 min), into the worktree's sweep_*/.
 set -euo pipefail
 HERE=results/sensitivity/dhat_lead
 WT=${1:-/tmp/dhat_lead}
@@ -28,9 +28,9 @@ variant() {  # NAME TAU W MASK CLIP CHAIN SEEDS
         --gains results/tuning/tuned_gains.yaml --chain "$6" --scenario3 --seeds "$7" --out "$out"
     sed -i "1i PRED_TAU=$2 PRED_W=$3 PRED_MASK=$4 PRED_CLIP=$5\n" "$out"
 }
-variant off 0 5 110000 inf 1.0 128
-variant xy_tau0.2_w5 0.2 5 110000 inf 1.0 128
-variant xy_tau0.4_w5 0.4 5 110000 inf 1.0 128
+variant off 0 5 110000 inf 1.3 128
+variant xy_tau0.2_w5 0.2 5 110000 inf 1.3 128
+variant xy_tau0.4_w5 0.4 5 110000 inf 1.3 128
 variant xy_tau0.2_w20 0.2 20 110000 inf 1.3 128
 variant all_tau0.1_w20 0.1 20 111111 inf 1.3 128
 variant z_tau0.1_w20 0.1 20 000010 inf 1.3 128
