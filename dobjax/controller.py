@@ -8,8 +8,9 @@ The baseline of ref. [32] (docs/corrections.md §10) is the same law with no dis
 and no reference prefilters H1, H5: the set-point enters directly with zero derivative.
 
 Beyond the paper, the law's output U_d passes through the actuator lead (`lead`, docs/lead.md),
-and eq (56)'s cross term g2ᵀ z22 is weighted by `Gains.cross` (docs/cross.md): with both at 1,
-their defaults, the law is the paper's exactly.
+eq (56)'s cross term g2ᵀ z22 is weighted by `Gains.cross` (docs/cross.md), and the law may read
+the DOB's estimate through a clipped lead (`dhat_lead`, docs/dhat_lead.md). With `lead` and
+`cross` at 1 and `dlead` at 0, their defaults, the law is the paper's exactly.
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ class CtrlState(NamedTuple):
     w: jnp.ndarray  # (7, 2) compensators w11, w12, w13, w21, w22, w31, w51
     z: jnp.ndarray  # (6,) DOB state, eq (27)
     u: jnp.ndarray  # (4,) the lead's motor model: the wrench motors of pole p̂ would apply
+    q: jnp.ndarray  # (6,) d̂ low-passed at Gains.dlead_w, for the lead on d̂ (`dhat_lead`)
 
 
 def discontinuity(kind: str, eps):
@@ -49,13 +51,15 @@ def solve2(A, b):
 
 def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
     """H1, H5 at rest at the initial outputs; compensators 0; d̂(0) = 0 (docs/values.md); the
-    lead's motor model at rest at the first command, so that U(0) = U_d(0)."""
+    lead's motor model at rest at the first command, so that U(0) = U_d(0); the lead on d̂ at
+    rest at d̂(0) = 0."""
     zero = jnp.zeros(2, dtype=X0.dtype)
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]
     H = Filter(stack([h.y for h in H]), stack([h.dy for h in H]))
     z0 = observer.initial_state(X0, gains.Ld, params)
-    cs = CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0, jnp.zeros(4, dtype=X0.dtype))
+    cs = CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0, jnp.zeros(4, dtype=X0.dtype),
+                   jnp.zeros(6, dtype=X0.dtype))
     return cs._replace(u=law(X0, model.terms(X0, params), cs, gains, params, cfg)[0])
 
 
@@ -71,25 +75,43 @@ def lead(U_d, u, L, params: Params):
     return U_d + (L - 1.0) * e, L * params.lag_pole * e
 
 
+def dhat_lead(dhat, q, gains: Gains):
+    """Lead on the DOB's estimate (docs/dhat_lead.md): the law reads
+    d̂ + clip(τ ω (d̂ − q), ±c) for d̂, q̇ = ω (d̂ − q), per channel τ = `gains.dlead`,
+    ω = `gains.dlead_w`, c = `gains.dlead_clip`.
+
+    Unclipped, d̂ → d̂ + τ ω (d̂ − q) is the filter 1 + τ s / (1 + s/ω): on a ramp of d̂ it reads
+    ahead by τ seconds once q has settled (ω (d̂ − q) → the slope), which offsets the DOB's own
+    first-order lag 1/L_d (eq 31) for τ ≈ 1/L_d below ω. The clip bounds the kick where d̂ jumps
+    (the failure instant). τ = 0 is the paper's law. Returns (d̂ as the law reads it, q̇).
+    """
+    e = dhat - q
+    ahead = jnp.clip(jnp.asarray(gains.dlead) * gains.dlead_w * e, -gains.dlead_clip,
+                     gains.dlead_clip)
+    return dhat + ahead, gains.dlead_w * e
+
+
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """Control law, actuator lead and controller dynamics. Returns (U (4,), CtrlState rate,
     d̂ (6,)). The DOB is driven by U, the command the motors receive."""
     t = model.terms(X, params)  # one evaluation for the law and the DOB's f(x, u)
-    U_d, dH, dw, dhat = law(X, t, cs, gains, params, cfg)
+    U_d, dH, dw, dhat, dq = law(X, t, cs, gains, params, cfg)
     U, du = lead(U_d, cs.u, gains.lead, params)
     dz = observer.rate(dhat, X, U, gains.Ld, params, t)
-    return U, CtrlState(dH, dw, dz, du), dhat
+    return U, CtrlState(dH, dw, dz, du, dq), dhat
 
 
 def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
-    """The paper's control law, eqs (32–80), at X with the model's `terms` t there. Returns
-    (U_d (4,), command-filter rates, compensator rates (7, 2), d̂ (6,))."""
+    """The paper's control law, eqs (32–80), at X with the model's `terms` t there, reading d̂
+    through `dhat_lead`. Returns (U_d (4,), command-filter rates, compensator rates (7, 2),
+    d̂ (6,), the lead's q̇ (6,))."""
     k1, k2, k3, k4, k5, k6 = unstack(jnp.asarray(gains.k))
     baseline = cfg.controller == "baseline"
     sgn = discontinuity(cfg.disc, gains.eps)
     l2, l4, l6 = (0.0, 0.0, 0.0) if baseline else unstack(jnp.asarray(gains.l))
     dhat = observer.estimate(cs.z, X, gains.Ld, params)
-    hd2, hd4, hd6 = unstack((model.h_diag(params) * dhat).reshape(3, 2))  # h2 d̂, h4 d̂, h6 d̂
+    dread, dq = dhat_lead(dhat, cs.q, gains)
+    hd2, hd4, hd6 = unstack((model.h_diag(params) * dread).reshape(3, 2))  # h2 d̂, h4 d̂, h6 d̂
     y, dy = unstack(cs.H.y), unstack(cs.H.dy)
     w11, w12, w13, w21, w22, w31, w51 = unstack(cs.w)
     x1, x2, x3, x4, x5, x6 = unstack(X.reshape(6, 2))
@@ -137,4 +159,4 @@ def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(cs.H.y.dtype)
     dH = filter_rate(cs.H, filter_in, gains.a)
     dw = stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])
-    return U_d, dH, dw, dhat
+    return U_d, dH, dw, dhat, dq

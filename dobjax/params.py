@@ -66,7 +66,10 @@ class Gains(NamedTuple):
     times faster. `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which
     cancels the coupling g2 z31 of eq (53) in V̇3 (eq 57) when c = 1; it carries the velocity
     error, sensor noise included, into the attitude-rate command unfiltered (docs/cross.md).
-    Their defaults, 1, are the paper's law exactly.
+    `dlead`, `dlead_w` and `dlead_clip` are the lead on the DOB's estimate
+    (`controller.dhat_lead`, docs/dhat_lead.md): per channel, the law reads d̂ ahead by about
+    τ = `dlead` seconds, through a low-pass at ω = `dlead_w`, the correction clipped at
+    ±`dlead_clip`. The defaults (lead 1, cross 1, dlead 0) are the paper's law exactly.
     """
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
@@ -76,6 +79,10 @@ class Gains(NamedTuple):
     eps: float  # width of sat / tanh [same units as the error it acts on]
     lead: float = 1.0  # actuator lead ratio L [-]; 1: none (the paper)
     cross: float = 1.0  # weight c of eq (56)'s cross term g2ᵀ z22 [-]; 1: the paper
+    # (6,) lead τ on d̂ per DOB channel (x, y, roll, pitch, z, yaw) [s]; 0: none (the paper)
+    dlead: jnp.ndarray = np.zeros(6)
+    dlead_w: float = 20.0  # the lead's low-pass ω [rad/s]
+    dlead_clip: float = 0.3  # bound c on the lead's correction, in d̂'s units [N, N m]
 
 
 def paper_gains() -> Gains:
@@ -224,9 +231,9 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
 
 
 GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (),
-               "cross": ()}
+               "cross": (), "dlead": (6,), "dlead_w": (), "dlead_clip": ()}
 
-NON_NEGATIVE = ("l", "cross")  # may be 0: no discontinuous term, no cross term
+NON_NEGATIVE = ("l", "cross", "dlead")  # may be 0: no discontinuous term, cross term, d̂ lead
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:

@@ -25,7 +25,7 @@ def test_the_weight_moves_only_the_attitude_rate_command_by_its_cross_term():
     t = model.terms(X, params)
 
     def at(c):
-        U, dH, dw, dhat = law(X, t, cs, gains._replace(cross=c), params, cfg)
+        U, dH, dw, dhat, _ = law(X, t, cs, gains._replace(cross=c), params, cfg)
         return jax.tree.map(np.asarray, (U, dH, dw, dhat))
 
     one, half = at(1.0), at(0.5)

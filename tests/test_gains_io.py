@@ -14,7 +14,9 @@ from tuning.gains_io import GainsError, load_gains, save_gains
 def _odd_gains():
     g = paper_gains()
     return g._replace(k=np.array([1 / 3, 6.1, np.pi, 20.0, 1e-7, 2.0]), eps=0.1 + 0.2,
-                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.e / 2, cross=1 / 3)
+                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.e / 2, cross=1 / 3,
+                      dlead=np.array([0.1, 1 / 3, 0.0, 0.0, 0.2, 0.0]), dlead_w=7 * np.pi,
+                      dlead_clip=1 / 7)
 
 
 def test_round_trip_is_exact(tmp_path):
@@ -73,16 +75,22 @@ BAD = {
     "zero_lead": (yaml.safe_dump(_good_doc() | {"lead": 0.0}), "lead"),
     "vector_lead": (yaml.safe_dump(_good_doc() | {"lead": [1.0, 2.0]}), "lead"),
     "negative_cross": (yaml.safe_dump(_good_doc() | {"cross": -0.5}), "cross"),
+    "negative_dlead": (yaml.safe_dump(_good_doc() | {"dlead": [0.2, -0.1, 0, 0, 0, 0]}), "dlead"),
+    "short_dlead": (yaml.safe_dump(_good_doc() | {"dlead": [0.2, 0.2]}), "dlead"),
+    "zero_dlead_w": (yaml.safe_dump(_good_doc() | {"dlead_w": 0.0}), "dlead_w"),
+    "zero_dlead_clip": (yaml.safe_dump(_good_doc() | {"dlead_clip": 0.0}), "dlead_clip"),
 }
 
 
 def test_file_without_lead_or_cross_flies_the_paper_law(tmp_path):
-    """`lead` and `cross` are optional: a file written before they existed loads with both at 1
-    (the paper's law); a cross weight of 0 (no cross term) is allowed."""
+    """`lead`, `cross` and the d̂ lead are optional: a file written before they existed loads
+    with lead and cross at 1 and the d̂ lead at τ = 0 (the paper's law); a cross weight of 0
+    (no cross term) is allowed."""
     path = tmp_path / "old.yaml"
     path.write_text(yaml.safe_dump(_good_doc()))
     assert "lead" not in path.read_text() and "cross" not in path.read_text()
-    assert load_gains(path).lead == 1.0 and load_gains(path).cross == 1.0
+    g = load_gains(path)
+    assert g.lead == 1.0 and g.cross == 1.0 and np.all(np.asarray(g.dlead) == 0.0)
     path.write_text(yaml.safe_dump(_good_doc() | {"cross": 0.0}))
     assert load_gains(path).cross == 0.0
 

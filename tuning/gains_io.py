@@ -8,6 +8,10 @@ File layout:
     eps: float         # sat / tanh width
     lead: float        # actuator lead ratio (docs/lead.md); optional, default 1: the paper's law
     cross: float       # weight of eq (56)'s cross term (docs/cross.md); optional, default 1
+    dlead: [6 floats]  # lead τ on each channel of the DOB's estimate [s] (docs/dhat_lead.md);
+                       # optional, default 0: the paper's law
+    dlead_w: float     # that lead's low-pass [rad/s]; optional, default 20
+    dlead_clip: float  # bound on that lead's correction [N, N m]; optional, default 0.3
     provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
 Floats are written with `repr`, so a round trip is exact.
 """

@@ -2,8 +2,9 @@
 
 Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, with
 `--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md),
-with `--tune-cross` the log of eq (56)'s cross-term weight (docs/cross.md): positive by
-construction. The loss (`tuning.cost.loss`) spans every
+with `--tune-cross` the log of eq (56)'s cross-term weight (docs/cross.md), with `--tune-dlead` the
+log of the lead τ on each channel of the DOB's estimate that the start gains give a τ > 0
+(docs/dhat_lead.md; a channel at τ = 0 stays off): positive by construction. The loss (`tuning.cost.loss`) spans every
 `--scenario`; each scenario's training flights draw their plant from the uncertainty spec
 (plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
 smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
@@ -42,21 +43,30 @@ REJECT = 0.1  # a step from a point whose loss is > 10 % above the best seen is 
 
 # ----------------------------------------------------------------------------- parametrisation
 def to_theta(gains: Gains, tune_filters: bool, tune_lead: bool = False,
-             tune_cross: bool = False) -> dict:
-    """Gains → unconstrained decision variables (logs of the positive gains)."""
-    extra = (("a", tune_filters), ("lead", tune_lead), ("cross", tune_cross))
+             tune_cross: bool = False, tune_dlead: bool = False) -> dict:
+    """Gains → unconstrained decision variables (logs of the positive gains; for `dlead`, log 1
+    on the channels at τ = 0, which `to_gains` keeps at 0)."""
+    extra = (("a", tune_filters), ("lead", tune_lead), ("cross", tune_cross),
+             ("dlead", tune_dlead))
     names = TUNED + tuple(n for n, tuned in extra if tuned)
-    return {n: jnp.log(jnp.asarray(getattr(gains, n), dtype=float)) for n in names}
+    values = {n: jnp.asarray(getattr(gains, n), dtype=float) for n in names}
+    if "dlead" in values:
+        values["dlead"] = jnp.where(values["dlead"] > 0, values["dlead"], 1.0)
+    return {n: jnp.log(v) for n, v in values.items()}
 
 
 def start_theta(gains: Gains, args) -> dict:
     """`to_theta` with the variables a tuner command line `args` asks for."""
-    return to_theta(gains, args.tune_filters, args.tune_lead, args.tune_cross)
+    return to_theta(gains, args.tune_filters, args.tune_lead, args.tune_cross, args.tune_dlead)
 
 
 def to_gains(theta: dict, base: Gains) -> Gains:
-    """Decision variables → Gains; what is not tuned comes from `base`."""
-    return base._replace(**{n: jnp.exp(v) for n, v in theta.items()})
+    """Decision variables → Gains; what is not tuned comes from `base`, and the d̂ lead's
+    channels at τ = 0 in `base` stay at 0."""
+    gains = {n: jnp.exp(v) for n, v in theta.items()}
+    if "dlead" in gains:
+        gains["dlead"] = jnp.where(jnp.asarray(base.dlead) > 0, gains["dlead"], 0.0)
+    return base._replace(**gains)
 
 
 def _loss(theta, problems, cfgs, cc, base):
@@ -119,7 +129,7 @@ def _fmt(v):
 
 def gains_table(paper: Gains, tuned: Gains) -> str:
     rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n)))
-            for n in ("k", "l", "Ld", "eps", "a", "lead", "cross")]
+            for n in ("k", "l", "Ld", "eps", "a", "lead", "cross", "dlead")]
     w0, w1 = (max(len(r[i]) for r in rows) for i in (0, 1))
     return "\n".join([f"{'gains':{w0}}  {'paper':{w1}}  tuned"]
                      + [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows])
@@ -201,6 +211,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--tune-cross", action="store_true",
                    help="also tune the weight of eq (56)'s cross term (docs/cross.md; 1: the "
                         "paper's law)")
+    p.add_argument("--tune-dlead", action="store_true",
+                   help="also tune the lead tau on each channel of the DOB's estimate that the "
+                        "start gains lead (docs/dhat_lead.md; 0: the paper's law)")
     p.add_argument("--law", default="tanh", choices=("tanh", "sat"),
                    help="law flown while tuning: tanh(z/eps) (smooth) or sat(z/eps), the one the "
                         "gate judges (docs/tuning.md)")
@@ -315,7 +328,7 @@ RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "ho
             "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
-            "tune_cross", "law", "mode", "monitor", "resample")
+            "tune_cross", "tune_dlead", "law", "mode", "monitor", "resample")
 
 
 def run_id(args) -> dict:

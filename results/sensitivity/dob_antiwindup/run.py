@@ -12,11 +12,11 @@ from dobjax import faults, model, observer
 
 def control(X, cs, gains, params, cfg):
     t = model.terms(X, params)
-    U_d, dH, dw, dhat = C.law(X, t, cs, gains, params, cfg)
+    U_d, dH, dw, dhat, dq = C.law(X, t, cs, gains, params, cfg)
     U, du = C.lead(U_d, cs.u, gains.lead, params)
     U_dob = faults.saturate(U, params, smooth=cfg.disc == "tanh") if cfg.actuator_limits else U
     dz = observer.rate(dhat, X, U_dob, gains.Ld, params, t)
-    return U, C.CtrlState(dH, dw, dz, du), dhat
+    return U, C.CtrlState(dH, dw, dz, du, dq), dhat
 
 if os.environ.get("AW") == "1":
     C.control = control
