@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
-# A lead on the DOB's estimate (prototype.patch, not in the package): the law reads
+# A lead on the DOB's estimate (prototype.patch, since put in the package as Gains.dlead,
+# docs/dhat_lead.md; the patch applies to the commit it was written on, c9ab27f): the law reads
 # d̂ + clip(τ ω (d̂ − q), ±c) in place of d̂, where q is d̂ low-passed at ω, on the channels of
 # PRED_MASK (x, y velocity; p, q rates; z velocity, yaw rate). The paper's gains (lead and cross
 # weight 1) fly without it. Each variant is one `experiments.sensitivity` run around the headline,
 # written to VARIANT.md here with its settings on the first line; the first three took 222 s
-# together on the 2-core AMD EPYC. Run from the repository root; it flies in a worktree with the
-# patch. With a second argument, --sweeps, it flies the 4096-flight sweeps of sweep_*/ instead
+# together on the 2-core AMD EPYC. Run from the repository root; it flies in a worktree of c9ab27f
+# with the patch. With a second argument, --sweeps, it flies the 4096-flight sweeps of sweep_*/ instead
 # (about 10 min), into the worktree's sweep_*/.
 set -euo pipefail
 HERE=results/sensitivity/dhat_lead
 WT=${1:-/tmp/dhat_lead}
-git worktree add -q --detach "$WT" HEAD
+git worktree add -q --detach "$WT" c9ab27f
 git -C "$WT" apply "$PWD/$HERE/prototype.patch"
 cd "$WT"
 export PYTHONPATH=.
