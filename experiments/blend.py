@@ -4,8 +4,10 @@
 
 Every tuned gain g (k, l, L_d, ε, the command filters, the actuator lead and eq (56)'s cross
 weight) becomes exp((1 − t) · log g_A + t · log g_B): A at t = 0, B at t = 1, the geometric mean
-at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). `--set NAME=VALUE`
-then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, lead, cross). FILE's
+at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). The lead on
+d̂ (docs/dhat_lead.md), whose τ may be 0, is not blended: it is A's. `--set NAME=VALUE`
+then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, lead, cross, and the
+lead on d̂: dlead1…dlead6, dlead_w, dlead_clip; docs/dhat_lead.md). FILE's
 provenance names A, B, t and the settings; judge it as any other gains file (the gate's one-step
 run, the sweeps).
 """

@@ -5,8 +5,9 @@
                                       [--lead L]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
-`--factor`: each k_i, l_i, L_d,i, ε, the actuator lead ratio (docs/lead.md), and the natural
-frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by (f², f): same damping),
+`--factor`: each k_i, l_i, L_d,i, ε, the actuator lead ratio (docs/lead.md), the cross weight
+(docs/cross.md), where the lead on d̂ is on (docs/dhat_lead.md) each channel's τ and its ω and
+clip, and the natural frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by (f², f): same damping),
 plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
 `--seeds` flights of scenario 1 (the sweep's draws of the default spec, `--horizon` s, sat law)
 and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`).
@@ -53,8 +54,13 @@ def scaled(g: Gains, field: str, index, f: float) -> Gains:
 
 
 def variants(g: Gains, f: float) -> dict:
-    """{name: gains}: the paper's (None: taken per scenario), `g`, and each one-gain change."""
-    which = ([(name, field, i) for name, (field, i) in SCALAR_GAINS.items()]
+    """{name: gains}: the paper's (None: taken per scenario), `g`, and each one-gain change (a
+    gain at 0, e.g. the lead τ of an off channel, has none; the d̂ lead's ω and clip only where
+    some τ is on)."""
+    lead_on = np.any(np.asarray(g.dlead) > 0)
+    which = ([(name, field, i) for name, (field, i) in SCALAR_GAINS.items()
+              if np.ravel(getattr(g, field))[i or 0] != 0
+              and (lead_on or field not in ("dlead_w", "dlead_clip"))]
              + [(f"H{i + 1} w_n", "a", slice(i, i + 1)) for i in range(6)]
              + [("H2-H4 w_n", "a", slice(1, 4))])
     return {"paper": None, "as given": g} | {f"{n} x{f:g}": scaled(g, field, idx, f)

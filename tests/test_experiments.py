@@ -247,6 +247,11 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
     assert v["l4 x2"].l[1] == 2 * g.l[1] and v["eps x2"].eps == 2 * g.eps
     assert v["lead x2"].lead == 2.0 and v["cross x2"].cross == 2.0
+    assert not any(n.startswith("dlead") for n in v)  # the paper's law: no lead on d̂ to scale
+    on = sensitivity.variants(g._replace(dlead=np.array([0.2, 0, 0, 0, 0.1, 0])), 2.0)
+    assert {n for n in on if n.startswith("dlead")} == {"dlead1 x2", "dlead5 x2", "dlead_w x2",
+                                                          "dlead_clip x2"}
+    assert on["dlead5 x2"].dlead[4] == 0.2 and on["dlead_w x2"].dlead_w == 2 * g.dlead_w
     for name, changed in v.items():
         if changed is None or name == "as given":
             continue
@@ -610,11 +615,12 @@ def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(
     save_gains(tmp_path / "b.yaml", b)
     out = tmp_path / "set.yaml"
     assert blend.main(["paper", str(tmp_path / "b.yaml"), "--t", "0.5", "--set", "Ld6=4",
-                       "--set", "l4=30", "--out", str(out)]) == 0
+                       "--set", "l4=30", "--set", "dlead5=0.25", "--out", str(out)]) == 0
     got, want = load_gains(out), blend.blend(paper_gains(), b, 0.5)
     np.testing.assert_allclose(got.Ld, [6.0] * 5 + [4.0], rtol=1e-12)  # √(4 · 9) = 6
     np.testing.assert_allclose(got.l, [1.0, 30.0, 2.0], rtol=1e-12)
-    for f in set(Gains._fields) - {"Ld", "l"}:
+    np.testing.assert_array_equal(got.dlead, [0.0] * 4 + [0.25, 0.0])  # the lead on d̂, z only
+    for f in set(Gains._fields) - {"Ld", "l", "dlead"}:
         np.testing.assert_array_equal(np.asarray(getattr(got, f)), np.asarray(getattr(want, f)))
     for bad in ("Ld7=4", "Ld6=-1", "Ld6=x"):
         status, err = _cli_in_process(
