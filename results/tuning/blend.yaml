@@ -13,12 +13,16 @@ a:
 eps: 0.36614896061996355
 lead: 1.1171084664629678
 cross: 1.003851075345692
+dlead: [0.2944812222851224, 0.15807549310212918, 0.0, 0.0, 0.13139449958708027, 0.0]
+dlead_w: 20.0
+dlead_clip: 0.3
 provenance:
-  date: '2026-12-24T04:38:18+00:00'
+  date: '2026-12-24T12:05:15+00:00'
   version: 0.1.0
   command: python -m experiments.blend results/target_search_margin/best.yaml results/tuning_adam/tuned_gains.yaml
-    --t 0.25 --set Ld6=4 --out results/tuning/blend.yaml
+    --t 0.25 --set Ld6=4 --set dlead1=0.2944812222851224 --set dlead2=0.15807549310212918 --set dlead5=0.13139449958708027
+    --out results/tuning/blend.yaml
   a: results/target_search_margin/best.yaml
   b: results/tuning_adam/tuned_gains.yaml
   t: 0.25
-  set: {Ld6: 4.0}
+  set: {Ld6: 4.0, dlead1: 0.2944812222851224, dlead2: 0.15807549310212918, dlead5: 0.13139449958708027}
