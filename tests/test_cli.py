@@ -61,6 +61,7 @@ CASES = [
     ("tuning.optimize", "--seed -1", "--seed must be non-negative"),
     ("tuning.optimize", "--monitor -1", "--monitor must be non-negative"),
     ("tuning.optimize", "--monitor 536870913", "--monitor must be at most 536870912"),
+    ("tuning.optimize", "--tune-dlead", "--tune-dlead: --init paper leads no channel"),
     ("tuning.optimize", "--seeds 536870913", "--seeds must be at most 536870912"),
     ("tuning.optimize", "--resample --optimizer lm", "--resample needs a first-order"),
     ("tuning.optimize", "--resample --seeds 8 --steps 67108865",

@@ -4,10 +4,10 @@ Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, 
 `--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md),
 with `--tune-cross` the log of eq (56)'s cross-term weight (docs/cross.md), with `--tune-dlead` the
 log of the lead τ on each channel of the DOB's estimate that the start gains give a τ > 0
-(docs/dhat_lead.md; a channel at τ = 0 stays off): positive by construction. The loss (`tuning.cost.loss`) spans every
-`--scenario`; each scenario's training flights draw their plant from the uncertainty spec
-(plant–model mismatch, the failure inside the horizon: `tuning.training`), flown with the
-smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
+(docs/dhat_lead.md; a channel at τ = 0 stays off): positive by construction. The loss
+(`tuning.cost.loss`) spans every `--scenario`; each scenario's training flights draw their plant
+from the uncertainty spec (plant–model mismatch, the failure inside the horizon:
+`tuning.training`), flown with the smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
 Safety (tilt, chattering, saturation, bound conditions 49/65/80) enters as penalties. The result
 is written only if it passes the validation gate (`tuning.gate`) on fresh flights; otherwise
 OUT.rejected.yaml is written and the exit status is 1.
@@ -358,6 +358,9 @@ def setup(args):
                                          args.law)
             for name in args.scenario + args.gate_scenario}
     base = resolve_gains(args.init, paper)
+    if args.tune_dlead and not np.any(np.asarray(base.dlead) > 0):
+        raise ValueError(f"--tune-dlead: --init {args.init} leads no channel of the DOB's estimate "
+                         "(every dlead is 0; give the channels to tune a tau > 0)")
     for cfg, nominal, _, _ in scen.values():
         validate(cfg, nominal, base)
     problems = _problems(args, scen, cc, paper, args.seeds, training.TRAIN_OFFSET)
