@@ -7,8 +7,8 @@
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
 `--factor`: each k_i, l_i, L_d,i, ε, the actuator lead ratio (docs/lead.md), the cross weight
 (docs/cross.md), where the lead on d̂ is on (docs/dhat_lead.md) each channel's τ and its ω and
-clip, and the natural frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by (f², f): same damping),
-plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
+clip, and the natural frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by
+(f², f): same damping), plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
 `--seeds` flights of scenario 1 (the sweep's draws of the default spec, `--horizon` s, sat law)
 and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`).
 Printed, as ratios to the paper's gains on the same flights: scenario 1's late RMS position error

@@ -2,6 +2,7 @@
 DOB's own first-order lag (eq 31), a hand-derived clip, and the closed loop; its gradient."""
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 import pytest
 
@@ -23,16 +24,18 @@ def _ramp(tau, t_end=6.0, dt=1e-3):
 
     def rate(t, s):
         dhat, q = s
-        return np.stack([L * (R * t - dhat), np.asarray(dhat_lead(dhat, q, gains)[1])])
+        return jnp.stack([L * (R * t - dhat), dhat_lead(dhat, q, gains)[1]])
 
-    s, t = np.zeros((2, 6)), 0.0
-    for _ in range(round(t_end / dt)):
+    def step(s, t):
         k1 = rate(t, s)
         k2 = rate(t + dt / 2, s + dt / 2 * k1)
         k3 = rate(t + dt / 2, s + dt / 2 * k2)
         k4 = rate(t + dt, s + dt * k3)
-        s, t = s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4), t + dt
-    return R * t, np.asarray(dhat_lead(s[0], s[1], gains)[0])
+        return s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4), None
+
+    n = round(t_end / dt)
+    s, _ = jax.lax.scan(step, jnp.zeros((2, 6)), dt * jnp.arange(n))
+    return R * n * dt, np.asarray(dhat_lead(s[0], s[1], gains)[0])
 
 
 def test_lead_of_one_over_ld_cancels_the_dob_lag_on_a_ramp():

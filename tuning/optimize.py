@@ -7,7 +7,8 @@ log of the lead τ on each channel of the DOB's estimate that the start gains gi
 (docs/dhat_lead.md; a channel at τ = 0 stays off): positive by construction. The loss
 (`tuning.cost.loss`) spans every `--scenario`; each scenario's training flights draw their plant
 from the uncertainty spec (plant–model mismatch, the failure inside the horizon:
-`tuning.training`), flown with the smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law the gate judges).
+`tuning.training`), flown with the smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law
+the gate judges).
 Safety (tilt, chattering, saturation, bound conditions 49/65/80) enters as penalties. The result
 is written only if it passes the validation gate (`tuning.gate`) on fresh flights; otherwise
 OUT.rejected.yaml is written and the exit status is 1.
