@@ -64,7 +64,8 @@ def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
 
 
 def lead(U_d, u, L, params: Params):
-    """Actuator lead (docs/lead.md): U = U_d + (L − 1)(U_d − û), û̇ = L p̂ (U_d − û).
+    """Actuator lead (docs/lead.md): U = U_d + (L − 1)(U_d − û), û̇ = L p̂ (U_d − û), per
+    wrench channel (L (4,)).
 
     û is what motors of the model's lag pole p̂ (`params.lag_pole`) apply under U. Started at
     rest, they then apply û exactly: a first-order lag of U_d with pole L p̂ instead of p̂. As a

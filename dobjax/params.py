@@ -61,9 +61,9 @@ class Params(NamedTuple):
 class Gains(NamedTuple):
     """Controller and observer gains (Table 4). `l = (l2, l4, l6)`, `Ld` the diagonal of L_d.
 
-    `lead` and `cross` are not in the paper. `lead` is the ratio L of the actuator lead
-    (`controller.lead`, docs/lead.md), which makes motors with the model's lag pole p̂ act L
-    times faster. `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which
+    `lead` and `cross` are not in the paper. `lead` holds the ratio L of the actuator lead per
+    wrench channel (U1 thrust, U2 roll, U3 pitch, U4 yaw moment; `controller.lead`,
+    docs/lead.md), which makes motors with the model's lag pole p̂ act L times faster on it. `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which
     cancels the coupling g2 z31 of eq (53) in V̇3 (eq 57) when c = 1; it carries the velocity
     error, sensor noise included, into the attitude-rate command unfiltered (docs/cross.md).
     `dlead`, `dlead_w` and `dlead_clip` are the lead on the DOB's estimate
@@ -77,7 +77,8 @@ class Gains(NamedTuple):
     Ld: jnp.ndarray  # (6,) DOB gains, diagonal of L_d [1/s]
     a: jnp.ndarray  # (6, 2) command filters H1..H6: rows (a_i0, a_i1)
     eps: float  # width of sat / tanh [same units as the error it acts on]
-    lead: float = 1.0  # actuator lead ratio L [-]; 1: none (the paper)
+    # (4,) actuator lead ratio L per wrench channel U1..U4 [-]; 1: none (the paper)
+    lead: jnp.ndarray = np.ones(4)
     cross: float = 1.0  # weight c of eq (56)'s cross term g2ᵀ z22 [-]; 1: the paper
     # (6,) lead τ on d̂ per DOB channel (x, y, roll, pitch, z, yaw) [s]; 0: none (the paper)
     dlead: jnp.ndarray = np.zeros(6)
@@ -230,7 +231,7 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
     return arr
 
 
-GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (),
+GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (4,),
                "cross": (), "dlead": (6,), "dlead_w": (), "dlead_clip": ()}
 
 NON_NEGATIVE = ("l", "cross", "dlead")  # may be 0: no discontinuous term, cross term, d̂ lead

@@ -1,13 +1,16 @@
 """A gain set on the segment between two others, in the log space the target search moves in.
 
-    python -m experiments.blend A.yaml B.yaml --t 0.25 [--set Ld6=4 ...] --out FILE
+    python -m experiments.blend A.yaml B.yaml --t 0.25 [--set Ld6=4 ...] [--chain F] --out FILE
 
 Every tuned gain g (k, l, L_d, ε, the command filters, the actuator lead and eq (56)'s cross
 weight) becomes exp((1 − t) · log g_A + t · log g_B): A at t = 0, B at t = 1, the geometric mean
 at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). The lead on
 d̂ (docs/dhat_lead.md), whose τ may be 0, is not blended: it is A's. `--set NAME=VALUE`
-then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, lead, cross, and the
-lead on d̂: dlead1…dlead6, dlead_w, dlead_clip; docs/dhat_lead.md). FILE's
+then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, the actuator lead per
+channel lead1…lead4 (thrust, roll, pitch, yaw moment), cross, and the lead on d̂: dlead1…dlead6,
+dlead_w, dlead_clip; docs/dhat_lead.md). `--chain F` then scales the natural frequency of the
+horizontal chain's command filters H2–H4 by F, damping kept (`experiments.sensitivity.scaled`,
+as its `--chain`). FILE's
 provenance names A, B, t and the settings; judge it as any other gains file (the gate's one-step
 run, the sweeps).
 """
@@ -19,6 +22,7 @@ import math
 import sys
 
 from dobjax.params import Gains
+from experiments.sensitivity import scaled
 from experiments.target_search import to_gains, to_x
 from tuning.gains_io import SCALAR_GAINS, resolve_gains, save_gains, with_gain
 from tuning.io import cli_errors
@@ -52,17 +56,22 @@ def main(argv=None) -> int:
     ap.add_argument("--t", type=float, required=True, help="where on the segment, in [0, 1]")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="then set this gain (e.g. Ld6=4; repeatable)")
+    ap.add_argument("--chain", type=float, default=1.0, metavar="F",
+                    help="then scale the H2-H4 command filters' natural frequency by F")
     ap.add_argument("--out", required=True, help="gains YAML to write")
     args = ap.parse_args(argv)
     if not 0.0 <= args.t <= 1.0:
         raise ValueError(f"--t must lie in [0, 1], got {args.t}")
+    if not (math.isfinite(args.chain) and args.chain > 0):
+        raise ValueError(f"--chain must be a positive number, got {args.chain}")
     settings = dict(map(setting, args.set))
     g = blend(resolve_gains(args.a), resolve_gains(args.b), args.t)
     for name, value in settings.items():
         g = with_gain(g, name, value)
+    g = scaled(g, "a", slice(1, 4), args.chain)
     save_gains(args.out, g, dict(command="python -m experiments.blend " + " ".join(
         sys.argv[1:] if argv is None else argv), a=args.a, b=args.b, t=args.t,
-        set=settings))
+        set=settings, chain=args.chain))
     print(f"wrote {args.out}", file=sys.stderr)
     return 0
 

@@ -246,7 +246,8 @@ def test_sensitivity_variants_scale_one_gain_or_a_filter_frequency():
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[1:4], a0[1:4] * [4.0, 2.0])
     np.testing.assert_allclose(v["H2-H4 w_n x2"].a[[0, 4, 5]], a0[[0, 4, 5]])
     assert v["l4 x2"].l[1] == 2 * g.l[1] and v["eps x2"].eps == 2 * g.eps
-    assert v["lead x2"].lead == 2.0 and v["cross x2"].cross == 2.0
+    np.testing.assert_array_equal(v["lead3 x2"].lead, [1.0, 1.0, 2.0, 1.0])  # one channel each
+    assert v["cross x2"].cross == 2.0
     assert not any(n.startswith("dlead") for n in v)  # the paper's law: no lead on d̂ to scale
     on = sensitivity.variants(g._replace(dlead=np.array([0.2, 0, 0, 0, 0.1, 0])), 2.0)
     assert {n for n in on if n.startswith("dlead")} == {"dlead1 x2", "dlead5 x2", "dlead_w x2",
@@ -426,14 +427,15 @@ def test_frontier_grid_flies_every_chain_lead_and_cross_combination():
     of 1 fly the file's gains as they are."""
     from experiments import frontier
 
-    g = paper_gains()._replace(lead=1.2, cross=0.8)
+    g = paper_gains()._replace(lead=np.array([1.2, 1.2, 1.2, 2.0]), cross=0.8)
     sets = frontier.grid(g, [1.0, 2.0], [1.0, 1.5], [0.5])
     assert list(sets) == ["chain x1, L x1, c x0.5", "chain x1, L x1.5, c x0.5",
                           "chain x2, L x1, c x0.5", "chain x2, L x1.5, c x0.5"]
     a0, s = np.asarray(g.a), sets["chain x2, L x1.5, c x0.5"]
     np.testing.assert_allclose(s.a[1:4], a0[1:4] * [4.0, 2.0])  # ω_n × 2, same damping
     np.testing.assert_allclose(s.a[[0, 4, 5]], a0[[0, 4, 5]])
-    assert math.isclose(s.lead, 1.8) and math.isclose(s.cross, 0.4)
+    np.testing.assert_allclose(s.lead, [1.8, 1.8, 1.8, 3.0])
+    assert math.isclose(s.cross, 0.4)
     np.testing.assert_allclose(s.k, g.k)
     same = frontier.grid(g, [1.0], [1.0], [1.0])["chain x1, L x1, c x1"]
     for f in Gains._fields:
@@ -497,9 +499,9 @@ def test_frontier_refuses_a_negative_cross_weight_before_flying(capsys):
 def test_target_search_round_trips_every_searched_gain_through_its_log_vector():
     from experiments import target_search
 
-    g = paper_gains()._replace(lead=1.5, cross=0.5)
+    g = paper_gains()._replace(lead=np.array([1.5, 1.2, 1.2, 1.0]), cross=0.5)
     x = target_search.to_x(g)
-    assert x.shape == (6 + 3 + 6 + 1 + 12 + 1 + 1,)
+    assert x.shape == (6 + 3 + 6 + 1 + 12 + 4 + 1,)
     back = target_search.to_gains(x, g)
     for f in target_search.FIELDS:
         np.testing.assert_allclose(np.asarray(getattr(back, f)), np.asarray(getattr(g, f)),
@@ -579,11 +581,12 @@ def test_target_search_resumes_only_the_run_its_state_holds(tmp_path, capsys):
 
 def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, capsys):
     """Written by its CLI: t = ½ gives √(g_A g_B) gain by gain (k1: √(2 · 8) = 4; ε: √(0.1 · 0.4)
-    = 0.2; lead: √(4 · 1) = 2, B leaving it out for the paper's 1), t = 0 gives A, t = 1 gives B."""
+    = 0.2; lead: √(4 · 1) = 2 and √(9 · 1) = 3, B leaving it out for the paper's 1), t = 0 gives A, t = 1 gives B."""
     from experiments import blend
     from tuning.gains_io import load_gains
 
-    a = paper_gains()._replace(k=np.r_[2.0, paper_gains().k[1:]], eps=0.1, lead=4.0)
+    a = paper_gains()._replace(k=np.r_[2.0, paper_gains().k[1:]], eps=0.1,
+                               lead=np.array([4.0, 4.0, 4.0, 9.0]))
     b = paper_gains()._replace(k=np.r_[8.0, paper_gains().k[1:]], eps=0.4)
     save_gains(tmp_path / "a.yaml", a)
     save_gains(tmp_path / "b.yaml", b)
@@ -593,7 +596,7 @@ def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, c
     half = load_gains(out)
     assert math.isclose(half.k[0], 4.0, rel_tol=1e-12)
     assert math.isclose(half.eps, 0.2, rel_tol=1e-12)
-    assert math.isclose(half.lead, 2.0, rel_tol=1e-12)
+    np.testing.assert_allclose(half.lead, [2.0, 2.0, 2.0, 3.0], rtol=1e-12)
     np.testing.assert_allclose(half.a, paper_gains().a, rtol=1e-12)
     for t, want in ((0.0, a), (1.0, b)):
         g = blend.blend(a, b, t)

@@ -14,7 +14,8 @@ from tuning.gains_io import GainsError, load_gains, save_gains
 def _odd_gains():
     g = paper_gains()
     return g._replace(k=np.array([1 / 3, 6.1, np.pi, 20.0, 1e-7, 2.0]), eps=0.1 + 0.2,
-                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.e / 2, cross=1 / 3,
+                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.array([np.e / 2, 1.1, 1 / 3, 2.0]),
+                      cross=1 / 3,
                       dlead=np.array([0.1, 1 / 3, 0.0, 0.0, 0.2, 0.0]), dlead_w=7 * np.pi,
                       dlead_clip=1 / 7)
 
@@ -90,9 +91,21 @@ def test_file_without_lead_or_cross_flies_the_paper_law(tmp_path):
     path.write_text(yaml.safe_dump(_good_doc()))
     assert "lead" not in path.read_text() and "cross" not in path.read_text()
     g = load_gains(path)
-    assert g.lead == 1.0 and g.cross == 1.0 and np.all(np.asarray(g.dlead) == 0.0)
+    np.testing.assert_array_equal(g.lead, np.ones(4))
+    assert g.cross == 1.0 and np.all(np.asarray(g.dlead) == 0.0)
     path.write_text(yaml.safe_dump(_good_doc() | {"cross": 0.0}))
     assert load_gains(path).cross == 0.0
+
+
+def test_one_lead_ratio_in_a_file_leads_all_four_channels(tmp_path):
+    """A file from before the lead was per channel gives one ratio: every wrench channel gets it,
+    and the file written back gives it four times."""
+    path = tmp_path / "scalar_lead.yaml"
+    path.write_text(yaml.safe_dump(_good_doc() | {"lead": 1.25}))
+    g = load_gains(path)
+    np.testing.assert_array_equal(g.lead, np.full(4, 1.25))
+    save_gains(tmp_path / "back.yaml", g)
+    assert yaml.safe_load((tmp_path / "back.yaml").read_text())["lead"] == [1.25] * 4
 
 
 @pytest.mark.parametrize("case", sorted(BAD))

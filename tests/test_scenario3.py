@@ -46,11 +46,12 @@ def test_paper_gains_fly_scenario3_through_the_failure():
 def test_derivatives_through_limit_hold_and_noise_match_central_differences():
     """A 0.3 s scenario-3 flight with the smooth law (tanh) and thrust_max just above hover, so
     the smooth limit is active at most samples; forward-mode derivatives (jvp) of a tracking
-    loss along five directions — the gains, the actuator lead alone, eq (56)'s cross weight
+    loss along five directions — the gains, the actuator lead alone (each channel's), eq (56)'s cross weight
     alone, thrust_max, noise_std — against central differences. Each direction is checked on its
     own: each path must carry a derivative."""
     cfg, params, gains = scenarios.scenario3(disc="tanh", horizon=0.3, log_every=4,
-                                             thrust_max=5.8, lead=1.3)
+                                             thrust_max=5.8,
+                                             lead=np.array([1.3, 1.2, 1.4, 1.1]))
     key = jax.random.PRNGKey(3)
     names = ("k", "l", "Ld", "eps", "lead", "cross")
 
@@ -73,7 +74,7 @@ def test_derivatives_through_limit_hold_and_noise_match_central_differences():
     zero = jax.tree.map(jnp.zeros_like, theta)
     directions = {
         "gains": zero | {n: jnp.asarray(rng.normal(size=np.shape(theta[n]))) for n in names},
-        "lead": zero | {"lead": jnp.asarray(1.0)},
+        "lead": zero | {"lead": jnp.array([1.0, -0.5, 0.7, 0.3])},
         "cross": zero | {"cross": jnp.asarray(1.0)},
         "thrust_max": zero | {"thrust_max": jnp.asarray(1.0)},
         "noise_std": zero | {"noise_std": jnp.asarray(rng.normal(size=4) * 0.01)},

@@ -6,7 +6,8 @@ File layout:
     Ld: [6 floats]     # DOB gains (diagonal of L_d) [1/s]
     a: [[a_i0, a_i1] x 6]   # command filters H1..H6
     eps: float         # sat / tanh width
-    lead: float        # actuator lead ratio (docs/lead.md); optional, default 1: the paper's law
+    lead: [4 floats]   # actuator lead ratio per wrench channel U1..U4 (docs/lead.md); one float
+                       # means all four; optional, default 1: the paper's law
     cross: float       # weight of eq (56)'s cross term (docs/cross.md); optional, default 1
     dlead: [6 floats]  # lead τ on each channel of the DOB's estimate [s] (docs/dhat_lead.md);
                        # optional, default 0: the paper's law
@@ -30,14 +31,17 @@ from tuning.io import read_yaml, write_atomic
 KEYS = tuple(GAIN_SHAPES) + ("provenance",)
 # Each scalar gain by the name the docs and tables give it, {name: (field, index; None: a scalar
 # field)}: k1…k6, l2, l4, l6 (eqs 49, 65, 80), the DOB's L_d1…L_d6 (x, y, roll, pitch, z, yaw), ε,
-# the actuator lead (docs/lead.md), eq (56)'s cross weight (docs/cross.md), and the lead on the
+# the actuator lead lead1…lead4 (thrust, roll, pitch, yaw moment; docs/lead.md), eq (56)'s cross
+# weight (docs/cross.md), and the lead on the
 # DOB's estimate: τ per channel dlead1…dlead6, dlead_w, dlead_clip (docs/dhat_lead.md).
 SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
                 | {f"l{2 * i + 2}": ("l", i) for i in range(3)}
                 | {f"Ld{i + 1}": ("Ld", i) for i in range(6)}
-                | {name: (name, None) for name in ("eps", "lead", "cross")}
+                | {name: (name, None) for name in ("eps", "cross")}
+                | {f"lead{i + 1}": ("lead", i) for i in range(4)}
                 | {f"dlead{i + 1}": ("dlead", i) for i in range(6)}
                 | {name: (name, None) for name in ("dlead_w", "dlead_clip")})
+BROADCAST = ("lead",)  # a file may give one value for every channel of these
 
 
 class GainsError(ValueError):
@@ -101,6 +105,8 @@ def load_gains(path) -> Gains:
             arr = np.asarray(doc[name], dtype=float)
         except (TypeError, ValueError):
             raise GainsError(f"{path}: field {name!r} must be numbers of shape {shape}") from None
+        if name in BROADCAST and arr.shape == ():
+            arr = np.full(shape, float(arr))
         fields[name] = arr if shape else float(arr) if arr.shape == () else arr
     gains = Gains(**fields)
     try:
