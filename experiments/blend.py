@@ -21,7 +21,7 @@ import argparse
 import math
 import sys
 
-from dobjax.params import Gains
+from dobjax.params import NON_NEGATIVE, Gains
 from experiments.sensitivity import scaled
 from experiments.target_search import to_gains, to_x
 from tuning.gains_io import SCALAR_GAINS, resolve_gains, save_gains, with_gain
@@ -34,7 +34,8 @@ def blend(a: Gains, b: Gains, t: float) -> Gains:
 
 
 def setting(text: str) -> tuple[str, float]:
-    """'NAME=VALUE' → (NAME, VALUE): a scalar gain's name and a positive finite value."""
+    """'NAME=VALUE' → (NAME, VALUE): a scalar gain's name and a finite value, positive (0 allowed
+    where the gain may be 0: l, cross, the d̂ lead's τ; `NON_NEGATIVE`)."""
     name, _, value = text.partition("=")
     if name not in SCALAR_GAINS:
         raise ValueError(f"--set {text!r}: expected NAME=VALUE, NAME one of "
@@ -43,8 +44,10 @@ def setting(text: str) -> tuple[str, float]:
         v = float(value)
     except ValueError:
         v = math.nan
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"--set {text!r}: the value must be a positive number")
+    zero_ok = SCALAR_GAINS[name][0] in NON_NEGATIVE
+    if not (math.isfinite(v) and (v > 0 or zero_ok and v == 0)):
+        raise ValueError(f"--set {text!r}: the value must be a "
+                         f"{'non-negative' if zero_ok else 'positive'} number")
     return name, v
 
 

@@ -608,9 +608,11 @@ def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, c
 
 
 def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(tmp_path, capsys):
-    """`--set Ld6=4 --set l4=30` changes the sixth DOB gain (yaw) and l[1] (eq 65's l4) of the
-    blend to exactly those values and nothing else; an unknown name or a value ≤ 0 is one line,
-    exit 2, and no file."""
+    """`--set Ld6=4 --set l4=30 --set lead3=1.5` changes the sixth DOB gain (yaw), l[1] (eq 65's
+    l4) and the pitch channel's actuator lead of the blend to exactly those values and nothing
+    else; `--set dlead5=0` turns a τ off (a gain that may be 0) and `--chain 2` scales H2–H4 by
+    (4, 2); an unknown name, a value < 0 or a 0 where the gain must be positive is one line, exit
+    2, and no file."""
     from experiments import blend
     from tuning.gains_io import load_gains
 
@@ -618,14 +620,22 @@ def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(
     save_gains(tmp_path / "b.yaml", b)
     out = tmp_path / "set.yaml"
     assert blend.main(["paper", str(tmp_path / "b.yaml"), "--t", "0.5", "--set", "Ld6=4",
-                       "--set", "l4=30", "--set", "dlead5=0.25", "--out", str(out)]) == 0
+                       "--set", "l4=30", "--set", "dlead5=0.25", "--set", "lead3=1.5",
+                       "--out", str(out)]) == 0
     got, want = load_gains(out), blend.blend(paper_gains(), b, 0.5)
     np.testing.assert_allclose(got.Ld, [6.0] * 5 + [4.0], rtol=1e-12)  # √(4 · 9) = 6
     np.testing.assert_allclose(got.l, [1.0, 30.0, 2.0], rtol=1e-12)
     np.testing.assert_array_equal(got.dlead, [0.0] * 4 + [0.25, 0.0])  # the lead on d̂, z only
-    for f in set(Gains._fields) - {"Ld", "l", "dlead"}:
+    np.testing.assert_array_equal(got.lead, [1.0, 1.0, 1.5, 1.0])
+    for f in set(Gains._fields) - {"Ld", "l", "dlead", "lead"}:
         np.testing.assert_array_equal(np.asarray(getattr(got, f)), np.asarray(getattr(want, f)))
-    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x"):
+    assert blend.main([str(out), str(out), "--t", "0", "--set", "dlead5=0", "--chain", "2",
+                       "--out", str(tmp_path / "chain.yaml")]) == 0
+    again = load_gains(tmp_path / "chain.yaml")
+    np.testing.assert_array_equal(again.dlead, np.zeros(6))
+    np.testing.assert_allclose(again.a[1:4], np.asarray(got.a)[1:4] * [4.0, 2.0], rtol=1e-12)
+    np.testing.assert_allclose(again.a[[0, 4, 5]], np.asarray(got.a)[[0, 4, 5]], rtol=1e-12)
+    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x", "Ld6=0", "dlead5=-0.1"):
         status, err = _cli_in_process(
             blend.main, ["paper", "paper", "--t", "0", "--set", bad, "--out",
                          str(tmp_path / "no.yaml")], capsys)
