@@ -9,7 +9,7 @@
 # Run from the repository root: bash results/sensitivity/lead_per_channel/run.sh [OUT]
 set -eu
 here=results/sensitivity/lead_per_channel
-out=${1:-/tmp/lead_per_channel}
+out=${1:-$(mktemp -d)}  # scratch: the gains files and the gate's outputs
 mkdir -p "$out"
 base=results/tuning_chain_x1/tuned_gains.yaml
 variant() {  # NAME CHAIN CLIP L_THRUST L_ROLL L_PITCH L_YAW [more --set NAME=VALUE]
