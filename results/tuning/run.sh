@@ -6,7 +6,7 @@
 # the last digit; results/tuning_chain_x1), the actuator lead on roll and pitch only (1.25; thrust
 # and yaw 1: docs/lead.md) and the H2-H4 command filters x 1.15 in natural frequency, flown
 # through the validation gate, which writes tuned_gains.yaml only if they pass, then the figures.
-# Run from the repository root:  bash results/tuning/run.sh [OUT]   (about 4 min on the 2-core AMD EPYC)
+# Run from the repository root:  bash results/tuning/run.sh [OUT]   (163 s with the figures on the 2-core AMD EPYC)
 set -eu
 out=${1:-results/tuning}
 mkdir -p "$out"
