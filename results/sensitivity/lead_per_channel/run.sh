@@ -35,3 +35,7 @@ variant c115_c03_thr 1.15 0.3 1.35 $L $L $L
 variant c115_c03_noz 1.15 0.3 $L $L $L $L --set dlead5=0
 variant c115_c03_noz_L125 1.15 0.3 1.25 1.25 1.25 1.25 --set dlead5=0
 variant c115_c03_rp125 1.15 0.3 1 1.25 1.25 1  # today's headline (results/tuning/run.sh)
+# a lag on thrust (L < 1), and the chain x 1.2
+variant c115_c03_t08_rp125 1.15 0.3 0.8 1.25 1.25 1
+variant c12_c03_t1_rp135 1.2 0.3 1 1.35 1.35 1
+variant c12_c03_t08_rp135 1.2 0.3 0.8 1.35 1.35 1
