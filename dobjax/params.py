@@ -63,9 +63,10 @@ class Gains(NamedTuple):
 
     `lead` and `cross` are not in the paper. `lead` holds the ratio L of the actuator lead per
     wrench channel (U1 thrust, U2 roll, U3 pitch, U4 yaw moment; `controller.lead`,
-    docs/lead.md), which makes motors with the model's lag pole p̂ act L times faster on it. `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which
-    cancels the coupling g2 z31 of eq (53) in V̇3 (eq 57) when c = 1; it carries the velocity
-    error, sensor noise included, into the attitude-rate command unfiltered (docs/cross.md).
+    docs/lead.md), which makes motors with the model's lag pole p̂ act L times faster on it.
+    `cross` is the weight c of the cross term g2ᵀ z22 in v3 (eq 56), which cancels the coupling
+    g2 z31 of eq (53) in V̇3 (eq 57) when c = 1; it carries the velocity error, sensor noise
+    included, into the attitude-rate command unfiltered (docs/cross.md).
     `dlead`, `dlead_w` and `dlead_clip` are the lead on the DOB's estimate
     (`controller.dhat_lead`, docs/dhat_lead.md): per channel, the law reads d̂ ahead by about
     τ = `dlead` seconds, through a low-pass at ω = `dlead_w`, the correction clipped at

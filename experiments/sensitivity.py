@@ -5,12 +5,13 @@
                                       [--lead L]
 
 Around `--gains` (default the headline tuned gains), each variant multiplies one gain by
-`--factor`: each k_i, l_i, L_d,i, ε, each channel's actuator lead ratio (docs/lead.md), the cross weight
-(docs/cross.md), where the lead on d̂ is on (docs/dhat_lead.md) each channel's τ and its ω and
-clip, and the natural frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n) scaled by
-(f², f): same damping), plus the three filters of the horizontal chain H2–H4 together. Every variant flies the same
-`--seeds` flights of scenario 1 (the sweep's draws of the default spec, `--horizon` s, sat law)
-and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's driver (`tuning.montecarlo.run`).
+`--factor`: each k_i, l_i, L_d,i, ε, each channel's actuator lead ratio (docs/lead.md), the
+cross weight (docs/cross.md), where the lead on d̂ is on (docs/dhat_lead.md) each channel's τ and
+its ω and clip, and the natural frequency ω_n of each command filter H1…H6 (a = (ω_n², 2ζω_n)
+scaled by (f², f): same damping), plus the three filters of the horizontal chain H2–H4 together.
+Every variant flies the same `--seeds` flights of scenario 1 (the sweep's draws of the default
+spec, `--horizon` s, sat law) and of scenario 2 (rotor lag 10–40 rad/s), through the sweep's
+driver (`tuning.montecarlo.run`).
 Printed, as ratios to the paper's gains on the same flights: scenario 1's late RMS position error
 (mean, p99, horizontal part), the largest chattering ratio of U2…U4 in each scenario, and the
 divergences. Writes `--out` (markdown).
@@ -20,7 +21,8 @@ divergences. Writes `--out` (markdown).
 factor: a line through the gains along the direction that buys scenario 1 the most. `--scenario3`
 also flies scenario 3 (field conditions) and adds its divergences, late RMS error and chattering:
 what the direction costs where the motors are limited and the sensors noisy. `--lead L` first sets
-the actuator lead of `--gains` to L on all four channels (docs/lead.md): every variant then flies behind that lead.
+the actuator lead of `--gains` to L on all four channels (docs/lead.md): every variant then flies
+behind that lead.
 
 A local map, not an optimizer: it shows where the loop's bandwidth is bounded (a variant that
 diverges or chatters marks a cliff) and which way a tuner has room to go.

@@ -581,7 +581,8 @@ def test_target_search_resumes_only_the_run_its_state_holds(tmp_path, capsys):
 
 def test_blend_is_the_geometric_mean_halfway_and_each_end_at_0_and_1(tmp_path, capsys):
     """Written by its CLI: t = ½ gives √(g_A g_B) gain by gain (k1: √(2 · 8) = 4; ε: √(0.1 · 0.4)
-    = 0.2; lead: √(4 · 1) = 2 and √(9 · 1) = 3, B leaving it out for the paper's 1), t = 0 gives A, t = 1 gives B."""
+    = 0.2; lead: √(4 · 1) = 2 and √(9 · 1) = 3, B leaving it out for the paper's 1), t = 0 gives
+    A, t = 1 gives B."""
     from experiments import blend
     from tuning.gains_io import load_gains
 

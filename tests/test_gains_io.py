@@ -14,8 +14,8 @@ from tuning.gains_io import GainsError, load_gains, save_gains
 def _odd_gains():
     g = paper_gains()
     return g._replace(k=np.array([1 / 3, 6.1, np.pi, 20.0, 1e-7, 2.0]), eps=0.1 + 0.2,
-                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]), lead=np.array([np.e / 2, 1.1, 1 / 3, 2.0]),
-                      cross=1 / 3,
+                      Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]),
+                      lead=np.array([np.e / 2, 1.1, 1 / 3, 2.0]), cross=1 / 3,
                       dlead=np.array([0.1, 1 / 3, 0.0, 0.0, 0.2, 0.0]), dlead_w=7 * np.pi,
                       dlead_clip=1 / 7)
 

@@ -46,9 +46,9 @@ def test_paper_gains_fly_scenario3_through_the_failure():
 def test_derivatives_through_limit_hold_and_noise_match_central_differences():
     """A 0.3 s scenario-3 flight with the smooth law (tanh) and thrust_max just above hover, so
     the smooth limit is active at most samples; forward-mode derivatives (jvp) of a tracking
-    loss along five directions — the gains, the actuator lead alone (each channel's), eq (56)'s cross weight
-    alone, thrust_max, noise_std — against central differences. Each direction is checked on its
-    own: each path must carry a derivative."""
+    loss along five directions — the gains, the actuator lead alone (each channel's), eq (56)'s
+    cross weight alone, thrust_max, noise_std — against central differences. Each direction is
+    checked on its own: each path must carry a derivative."""
     cfg, params, gains = scenarios.scenario3(disc="tanh", horizon=0.3, log_every=4,
                                              thrust_max=5.8,
                                              lead=np.array([1.3, 1.2, 1.4, 1.1]))

@@ -32,8 +32,8 @@ KEYS = tuple(GAIN_SHAPES) + ("provenance",)
 # Each scalar gain by the name the docs and tables give it, {name: (field, index; None: a scalar
 # field)}: k1…k6, l2, l4, l6 (eqs 49, 65, 80), the DOB's L_d1…L_d6 (x, y, roll, pitch, z, yaw), ε,
 # the actuator lead lead1…lead4 (thrust, roll, pitch, yaw moment; docs/lead.md), eq (56)'s cross
-# weight (docs/cross.md), and the lead on the
-# DOB's estimate: τ per channel dlead1…dlead6, dlead_w, dlead_clip (docs/dhat_lead.md).
+# weight (docs/cross.md), and the lead on the DOB's estimate: τ per channel dlead1…dlead6,
+# dlead_w, dlead_clip (docs/dhat_lead.md).
 SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
                 | {f"l{2 * i + 2}": ("l", i) for i in range(3)}
                 | {f"Ld{i + 1}": ("Ld", i) for i in range(6)}

@@ -1,10 +1,11 @@
 """Robust gradient tuning of the controller gains: `python -m tuning.optimize --help`.
 
 Decision variables (docs/tuning.md): log k (6), log l (3), log L_d (6), log ε, with
-`--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio (docs/lead.md),
-with `--tune-cross` the log of eq (56)'s cross-term weight (docs/cross.md), with `--tune-dlead` the
-log of the lead τ on each channel of the DOB's estimate that the start gains give a τ > 0
-(docs/dhat_lead.md; a channel at τ = 0 stays off): positive by construction. The loss
+`--tune-filters` log a (6, 2), with `--tune-lead` the log of the actuator lead ratio of each
+wrench channel (docs/lead.md), with `--tune-cross` the log of eq (56)'s cross-term weight
+(docs/cross.md), with `--tune-dlead` the log of the lead τ on each channel of the DOB's
+estimate that the start gains give a τ > 0 (docs/dhat_lead.md; a channel at τ = 0 stays off):
+positive by construction. The loss
 (`tuning.cost.loss`) spans every `--scenario`; each scenario's training flights draw their plant
 from the uncertainty spec (plant–model mismatch, the failure inside the horizon:
 `tuning.training`), flown with the smooth tanh(z/ε) law (or, with `--law sat`, the sat(z/ε) law
