@@ -60,12 +60,12 @@ def judge(name: str, m: dict, cfgs: dict, limits: CostConfig = CostConfig()) -> 
     out, gate_fails, target_fails = {}, [], []
     for s, ms in m.items():
         mp, mt = ms["paper"], ms[name]
-        pair = gate.paired(mp, mt)
+        pair = gate.paired(mp, mt, np.degrees(limits.max_tilt))
         report = {gate.GATED_LAW: {"paper": gate.figures(mp), "tuned": gate.figures(mt),
                                    "paired": pair}}
         gate_fails += [f"{s} {check}" for check, ok, _ in
-                       gate.checks(report, cfgs[s], np.degrees(limits.max_tilt),
-                                   limits.max_chatter, limits.max_saturation) if not ok]
+                       gate.checks(report, cfgs[s], limits.max_chatter,
+                                   limits.max_saturation) if not ok]
         if not pair["flights"]:
             continue
         both = gate.kept(mp, mt)

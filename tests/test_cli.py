@@ -77,6 +77,8 @@ CASES = [
     ("tuning.optimize", "--resume --out t.yaml", "--resume: no checkpoint"),
     # experiments: the paper's scenarios, the sensitivity map and the gradient-vs-CMA-ES study
     ("experiments.sensitivity", "--lead 0", "--lead must be positive"),
+    ("experiments.tilt_check", "--flights missing.csv", "missing.csv"),
+    ("experiments.tilt_check", "--subset 0", "--subset and --draws must be at least 1"),
     ("experiments.scenario1", "--horizon 0 --out out", "--horizon"),
     ("experiments.scenario1", "--horizon nan --out out", "--horizon"),
     ("experiments.scenario1", "--seed -2 --out out", "--seed"),

@@ -287,7 +287,7 @@ def test_tune_robust_draws_a_gate_runs_figures_without_a_history(tmp_path):
     cfg, nominal, spec, settle = training.scenario_spec("scenario1", entries, 2.0, 1e-3, 1.0,
                                                         law="sat")
     report = {"scenario1": gate.fly(cfg, nominal, spec, paper_gains(), paper_gains(), 2, 0,
-                                    settle)}
+                                    settle, 25.0)}
     save_gains(tmp_path / "tuned_gains.yaml", paper_gains(), dict(
         spec=str(uncertainty.DEFAULT_SPEC), vary=[], scenario=["scenario1"], horizon=2.0,
         dt=1e-3, settle=1.0, seed=0, validation=report))
@@ -491,6 +491,25 @@ def test_frontier_refuses_a_negative_cross_weight_before_flying(capsys):
     status, err = _cli_in_process(frontier.main, ["--cross", "1,-0.5", "--seeds", "1"], capsys)
     assert (status, err) == (2, ["error: --chain and --lead must be positive, --cross "
                                  "non-negative, all finite; --seeds at least 1"])
+
+
+def test_tilt_check_judges_both_rules_by_hand():
+    """Four flights, the last lost by the paper's gains (90°, left out). Paper 30° on one flight,
+    tuned 26° on another: the largest rule passes (26 ≤ max(25, 30)), the count rule too (one
+    flight each way). Paper below 25° everywhere, tuned 26° once: the largest rule fails, the count
+    rule passes (p = 1/2). Power: a set past the limit on every one of 5 flights, the paper's on
+    none, fails every time (p = 1/32); on 4 never (p = 1/16)."""
+    from experiments import tilt_check
+
+    keep = [0, 0, 0, 1]
+    paper = _flights([1.0] * 4, [30.0, 10.0, 10.0, 90.0], [1.0] * 4, [0.0] * 4, keep)
+    tuned = _flights([1.0] * 4, [10.0, 26.0, 10.0, 10.0], [1.0] * 4, [0.0] * 4, [0] * 4)
+    assert tilt_check.verdicts(paper, tuned, 25.0) == (True, True, 3)
+    calm = _flights([1.0] * 4, [10.0, 10.0, 10.0, 90.0], [1.0] * 4, [0.0] * 4, keep)
+    assert tilt_check.verdicts(calm, tuned, 25.0) == (False, True, 3)
+    rng = np.random.default_rng(0)
+    assert tilt_check.power(5, 0.0, 1.0, 20, rng) == 1.0
+    assert tilt_check.power(4, 0.0, 1.0, 20, rng) == 0.0
 
 
 # --- target_search: CMA-ES on the issue's own criterion -------------------------------------------

@@ -1,6 +1,7 @@
 """Monte-Carlo sweeps: determinism, chunk and device invariance, bad specs, sampling, statistics."""
 
 import csv
+import itertools
 import json
 import math
 import os
@@ -382,6 +383,17 @@ def test_wilson_interval_inverts_the_score_test(k, n):
         assert excess(end) == pytest.approx(0, abs=1e-15)
         if 0 < end < 1:
             assert excess(end + inward * 1e-6) < 0 < excess(end - inward * 1e-6)
+
+
+@pytest.mark.parametrize("n", range(9))
+def test_sign_test_counts_the_sign_patterns(n):
+    """P(B ≥ b) for B ~ Binomial(n, 1/2) is the share of the 2^n patterns of n signs with at
+    least b pluses: counted one by one, for every split of n discordant pairs."""
+    patterns = list(itertools.product((0, 1), repeat=n))
+    for b in range(n + 1):
+        share = sum(sum(s) >= b for s in patterns) / len(patterns)
+        assert stats.sign_test(b, n - b) == pytest.approx(share, rel=1e-15)
+    assert stats.sign_test(0, n) == 1.0
 
 
 def test_wilson_interval_by_hand():

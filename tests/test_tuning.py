@@ -302,9 +302,10 @@ def test_bound_conditions_are_not_penalised_under_sensor_noise(field_problem):
     assert pens["scenario1"] > 1e3 and pens["scenario3"] == 0.0
     f = dict(flights=4, diverged=0, tilt_deg=dict(max=1.0), bounds_hold=0.5)
     pair = dict(flights=4, paper=dict(chatter=[1.0] * 3, sat_frac=0.0, max_tilt_deg=1.0),
-                tuned=dict(chatter=[1.0] * 3, sat_frac=0.0, max_tilt_deg=1.0))
+                tuned=dict(chatter=[1.0] * 3, sat_frac=0.0, max_tilt_deg=1.0),
+                tilted=dict(limit_deg=25.0, paper=0, tuned=0, only_paper=0, only_tuned=0))
     report = {"sat": {"paper": f, "tuned": f, "paired": pair}}
-    names = [[c[0] for c in gate.checks(report, scenarios.get(n)[0], 25, 2, 0.02)]
+    names = [[c[0] for c in gate.checks(report, scenarios.get(n)[0], 2, 0.02)]
              for n in ("scenario1", "scenario3")]
     assert "bounds" in names[0] and "bounds" not in names[1]
 

@@ -213,29 +213,34 @@ def test_tuner_exits_non_zero_when_no_step_improves(tmp_path, capsys):
     assert "every step was rejected" in capsys.readouterr().err
 
 
-def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilt=(6.0, 6.0)):
-    """A hand-made `gate.fly` report of one scenario (paper, tuned), the `sat` law."""
+def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilted=(0, 0)):
+    """A hand-made `gate.fly` report of one scenario (paper, tuned), the `sat` law; `tilted`:
+    the flights only the paper's, only the tuned gains tilt past 25°, with 3 both do."""
     def figs(k):
         return dict(flights=100, diverged=k, divergence_ci95=[0, 1],
                     rms_late_mm=dict(mean=1, p50=1, p95=1, p99=1), tilt_deg=dict(p95=5, max=6),
                     chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
                     bounds_hold=1.0)
 
-    pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0], max_tilt_deg=tilt[0]),
-                tuned=dict(chatter=list(chatter), sat_frac=sat[1], max_tilt_deg=tilt[1]))
+    pair = dict(flights=90, paper=dict(chatter=[1.0] * 3, sat_frac=sat[0], max_tilt_deg=30.0),
+                tuned=dict(chatter=list(chatter), sat_frac=sat[1], max_tilt_deg=40.0),
+                tilted=dict(limit_deg=25.0, paper=3 + tilted[0], tuned=3 + tilted[1],
+                            only_paper=tilted[0], only_tuned=tilted[1]))
     return {"sat": {"paper": figs(diverged[0]), "tuned": figs(diverged[1]), "paired": pair}}
 
 
 def test_gate_pairs_the_flights_neither_gain_set_lost():
     """`gate.paired` reads only flights 1 and 3 here (the paper lost 0, the tuned gains lost 2):
-    their means, and the larger tilt, by hand."""
+    their means, the larger tilt, and the flights past 6° (paper 5°, 7°; tuned 15°, 17°), by
+    hand."""
     def metrics_of(diverged, base):
         m = {c: base + np.arange(4.0) for c in CHATTER_COLS}
         return m | dict(diverged=np.array(diverged), sat_frac=base + np.arange(4.0),
                         max_tilt_deg=np.array([90.0, 5.0, 80.0, 7.0]) + base)
 
-    pair = gate.paired(metrics_of([1, 0, 0, 0], 0.0), metrics_of([0, 0, 1, 0], 10.0))
+    pair = gate.paired(metrics_of([1, 0, 0, 0], 0.0), metrics_of([0, 0, 1, 0], 10.0), 6.0)
     assert pair["flights"] == 2
+    assert pair["tilted"] == dict(limit_deg=6.0, paper=1, tuned=2, only_paper=0, only_tuned=1)
     assert pair["paper"]["chatter"] == [2.0] * 3 and pair["paper"]["sat_frac"] == 2.0
     assert pair["tuned"]["sat_frac"] == 12.0 and pair["tuned"]["max_tilt_deg"] == 17.0
     assert pair["paper"]["max_tilt_deg"] == 7.0
@@ -247,7 +252,7 @@ def test_gate_checks_divergence_against_the_paper():
     s1, s3 = scenarios.scenario1()[0], scenarios.scenario3()[0]
 
     def verdict(cfg, **kw):
-        return {n: p for n, p, _ in gate.checks(_gate_report(**kw), cfg, 25.0, 2.0, 0.02)}
+        return {n: p for n, p, _ in gate.checks(_gate_report(**kw), cfg, 2.0, 0.02)}
 
     for tuned, ok in ((2, True), (3, False)):
         got = verdict(s1, diverged=(2, tuned))
@@ -256,9 +261,12 @@ def test_gate_checks_divergence_against_the_paper():
     assert "saturation" not in verdict(s1)
     assert verdict(s3, sat=(0.10, 0.119))["saturation"]
     assert not verdict(s3, sat=(0.10, 0.121))["saturation"]
-    # tilt: 25 deg, or the paper's largest on the same flights where that is larger
-    assert verdict(s1, tilt=(16.0, 24.9))["tilt"] and not verdict(s1, tilt=(16.0, 25.1))["tilt"]
-    assert verdict(s3, tilt=(31.9, 31.0))["tilt"] and not verdict(s3, tilt=(31.9, 32.0))["tilt"]
+    # tilt: the flights only one set tilts past 25° on, by the sign test. (only paper, only
+    # tuned) = (0, 4): 1/16 of the sign patterns, passes; (0, 5): 1/32, fails at 5 %; (2, 6):
+    # (1 + 8 + 28) / 256 = 0.145, passes; (1, 7): (1 + 8) / 256 = 0.035, fails
+    for tilted, ok in (((0, 0), True), ((4, 0), True), ((0, 4), True), ((0, 5), False),
+                       ((2, 6), True), ((1, 7), False)):
+        assert verdict(s3, tilted=tilted)["tilt"] is ok, tilted
 
 
 def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_validation(tmp_path):

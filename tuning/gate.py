@@ -6,9 +6,10 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
 (`tanh`). The gate reads the `sat` flights of every scenario:
 
 - divergence: no more diverged flights than the paper's gains;
-- tilt: the max |φ|, |θ| of every flight both gain sets survive ≤ max_tilt, or ≤ the paper's
-  largest there where that is larger (scenario 3's paper gains tilt to 32°: there the limit
-  would judge the scenario, not the gains);
+- tilt: the tuned gains tilt past max_tilt (max |φ|, |θ|) on no more of the flights both gain
+  sets survive than the paper's gains, beyond chance: a one-sided exact sign test on the flights
+  where only one of them does (`TILT_ALPHA`). The largest tilt of a set of flights is one
+  flight's, and a limit on it gives the draw's verdict, not the gains' (docs/tuning.md);
 - chattering: the mean total variation per second of each of U2, U3, U4 ≤ max_chatter × the
   paper's on the same flights (those neither gain set diverged on: `paired`);
 - saturation (with motor limits): the mean saturated time ≤ the paper's + max_saturation (the
@@ -27,10 +28,11 @@ import numpy as np
 
 from tuning import cost, montecarlo
 from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
-from tuning.stats import describe, wilson_interval
+from tuning.stats import describe, sign_test, wilson_interval
 
 LAWS = ("sat", "tanh")
 GATED_LAW = "sat"
+TILT_ALPHA = 0.05  # the tilt check fails where more flights past max_tilt are this unlikely
 
 
 def figures(m: dict) -> dict:
@@ -60,23 +62,37 @@ def kept(*ms: dict) -> np.ndarray:
     return ~np.any([np.asarray(m["diverged"], bool) for m in ms], axis=0)
 
 
-def paired(mp: dict, mt: dict) -> dict:
-    """Mean chattering (U2…U4), saturated time and largest tilt of both gain sets over the flights
-    that neither diverged on: what the checks compare (a flight only the tuned gains survive is
-    flown at the edge and would count against them)."""
+def paired(mp: dict, mt: dict, max_tilt_deg: float) -> dict:
+    """Mean chattering (U2…U4), saturated time and largest tilt of both gain sets over the
+    flights that neither diverged on: what the checks compare (a flight only the tuned gains
+    survive is flown at the edge and would count against them); and `tilted`, how many of those
+    flights each set tilts past max_tilt_deg, alone and in all."""
     both = kept(mp, mt)
 
     def over(m, col, reduce):
         return float(reduce(np.asarray(m[col])[both])) if both.any() else None
 
+    past = {who: np.asarray(m["max_tilt_deg"])[both] > max_tilt_deg
+            for who, m in (("paper", mp), ("tuned", mt))}
     return dict(flights=int(both.sum()),
                 **{who: dict(chatter=[over(m, c, np.mean) for c in CHATTER_COLS],
                              sat_frac=over(m, "sat_frac", np.mean),
                              max_tilt_deg=over(m, "max_tilt_deg", np.max))
-                   for who, m in (("paper", mp), ("tuned", mt))})
+                   for who, m in (("paper", mp), ("tuned", mt))},
+                tilted=dict(limit_deg=float(max_tilt_deg),
+                            paper=int(past["paper"].sum()), tuned=int(past["tuned"].sum()),
+                            only_paper=int((past["paper"] & ~past["tuned"]).sum()),
+                            only_tuned=int((past["tuned"] & ~past["paper"]).sum())))
 
 
-def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, progress=False):
+def tilt_chance(tilted: dict) -> float:
+    """The chance of the tuned gains' flights past the tilt limit (`paired`'s `tilted`) were
+    they no more likely than the paper's to tilt past it: the sign test's p-value."""
+    return sign_test(tilted["only_tuned"], tilted["only_paper"])
+
+
+def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, max_tilt_deg: float,
+        progress=False):
     """{law: {"paper": figures, "tuned": figures, "paired": `paired`}} over flights 0 … n−1."""
     out = {}
     for law in LAWS:
@@ -85,14 +101,15 @@ def fly(cfg, nominal, spec, paper, tuned, n: int, seed: int, settle: float, prog
                              progress=progress)
         m = res.metrics
         out[law] = {k: figures(v) for k, v in m.items()} | {
-            "paired": paired(m["paper"], m["tuned"])}
+            "paired": paired(m["paper"], m["tuned"], max_tilt_deg)}
     return out
 
 
-def checks(report: dict, cfg, max_tilt_deg: float, max_chatter: float,
+def checks(report: dict, cfg, max_chatter: float,
            max_saturation: float) -> list[tuple[str, bool, str]]:
     """(name, passed, detail) for every check of one scenario's `sat` flights (saturation where
-    `cfg` has motor limits, the bound conditions where `cost.bounds_apply`)."""
+    `cfg` has motor limits, the bound conditions where `cost.bounds_apply`); the tilt limit is
+    the one `fly` counted the tilted flights at."""
     p, t = report[GATED_LAW]["paper"], report[GATED_LAW]["tuned"]
     if t["tilt_deg"] is None:  # every flight diverged
         return [("divergence", False, f"tuned {t['diverged']}/{t['flights']} diverged")]
@@ -101,11 +118,13 @@ def checks(report: dict, cfg, max_tilt_deg: float, max_chatter: float,
     pair = report[GATED_LAW]["paired"]
     if not pair["flights"]:
         return out + [("chattering", False, "no flight that both gain sets survive")]
-    pp, pt = pair["paper"], pair["tuned"]
-    limit = max(max_tilt_deg, pp["max_tilt_deg"])
-    out.append(("tilt", pt["max_tilt_deg"] <= limit,
-                f"max {pt['max_tilt_deg']:.2f} deg, limit {limit:.4g} (the larger of "
-                f"{max_tilt_deg:g} and the paper's {pp['max_tilt_deg']:.2f})"))
+    pp, pt, n = pair["paper"], pair["tuned"], pair["tilted"]
+    chance = tilt_chance(n)
+    out.append(("tilt", chance > TILT_ALPHA,
+                f"{n['tuned']} flights past {n['limit_deg']:g} deg vs the paper's {n['paper']} "
+                f"(only tuned {n['only_tuned']}, only paper {n['only_paper']}: sign test "
+                f"p = {chance:.3g}, fails at <= {TILT_ALPHA:g}); largest "
+                f"{pt['max_tilt_deg']:.2f} vs {pp['max_tilt_deg']:.2f} deg"))
     ratio = [a / b if b else math.inf for a, b in zip(pt["chatter"], pp["chatter"])]
     out.append(("chattering", max(ratio) <= max_chatter,
                 "U2..U4 " + ", ".join(f"{r:.2f}x" for r in ratio) + f" the paper's, "

@@ -189,7 +189,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--safety", type=float, default=cc.safety,
                    help="required relative bound margin δ")
     p.add_argument("--max-tilt", type=float, default=math.degrees(cc.max_tilt),
-                   help="limit of max |roll|, |pitch| [deg]")
+                   help="limit of max |roll|, |pitch| [deg]: training penalises every flight "
+                        "past it; the gate fails gains past it on more flights than the paper's, "
+                        "beyond chance (a sign test)")
     p.add_argument("--w-tilt", type=float, default=cc.w_tilt, help="tilt penalty weight")
     p.add_argument("--max-chatter", type=float, default=cc.max_chatter,
                    help="limit of chattering (TV/s of U2..U4), x the paper gains' on the same "
@@ -485,9 +487,8 @@ def validation(args, scen, paper, tuned, cc):
     report, checks = {}, []
     for name, (cfg, nominal, spec, settle) in scen.items():
         report[name] = gate.fly(cfg, nominal, spec, paper, tuned, args.validate, args.seed, settle,
-                                progress=not args.no_progress)
-        found = gate.checks(report[name], cfg, args.max_tilt, args.max_chatter,
-                            args.max_saturation)
+                                args.max_tilt, progress=not args.no_progress)
+        found = gate.checks(report[name], cfg, args.max_chatter, args.max_saturation)
         if name in args.gate_scenario:
             found = [c for c in found if c[0] == "divergence"]
         checks += [(f"{name}: {c}", ok, d) for c, ok, d in found]

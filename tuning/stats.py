@@ -1,4 +1,4 @@
-"""Summary statistics of a sweep: Wilson intervals, sample descriptions, summary.json."""
+"""Sweep statistics: Wilson intervals, sign tests, sample descriptions, summary.json."""
 
 from __future__ import annotations
 
@@ -20,6 +20,15 @@ def wilson_interval(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
     return (0.0 if k == 0 else centre - half), (1.0 if k == n else centre + half)
+
+
+def sign_test(b: int, c: int) -> float:
+    """One-sided exact sign test (McNemar's, exact) of paired yes/no outcomes: b pairs where only
+    the first set says yes, c where only the second does. Returns P(B ≥ b) for B ~ Binomial(b + c,
+    1/2), the chance of b or more under "both say yes equally often"; pairs where both agree carry
+    no information and are left out."""
+    n = b + c
+    return math.fsum(math.comb(n, k) for k in range(b, n + 1)) / 2.0**n
 
 
 def describe(x) -> dict | None:

@@ -144,8 +144,8 @@ def judge(p, x) -> dict:
     a = p.args
     out = {}
     for name, (cfg, nominal, spec, settle) in p.scen.items():
-        rep = gate.fly(cfg, nominal, spec, p.paper, tuned, a.validate, a.seed, settle)
-        checks = gate.checks(rep, cfg, a.max_tilt, a.max_chatter, a.max_saturation)
+        rep = gate.fly(cfg, nominal, spec, p.paper, tuned, a.validate, a.seed, settle, a.max_tilt)
+        checks = gate.checks(rep, cfg, a.max_chatter, a.max_saturation)
         out[name] = dict(report=rep, passed=all(ok for _, ok, _ in checks),
                          failed=[c for c, ok, _ in checks if not ok])
     return out

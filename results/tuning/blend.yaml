@@ -17,7 +17,7 @@ dlead: [0.2944812222851224, 0.15807549310212918, 0.0, 0.0, 0.13139449958708027, 
 dlead_w: 20.0
 dlead_clip: 0.3
 provenance:
-  date: '2026-12-24T14:15:13+00:00'
+  date: '2026-12-24T16:28:40+00:00'
   version: 0.1.0
   command: python -m experiments.blend results/target_search_margin/best.yaml results/tuning_adam/tuned_gains.yaml
     --t 0.25 --set Ld6=4 --set dlead1=0.2944812222851224 --set dlead2=0.15807549310212918 --set dlead5=0.13139449958708027

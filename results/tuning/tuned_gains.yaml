@@ -17,7 +17,7 @@ dlead: [0.2944812222851224, 0.15807549310212918, 0.0, 0.0, 0.13139449958708027, 
 dlead_w: 20.0
 dlead_clip: 0.3
 provenance:
-  date: '2026-12-24T14:17:37+00:00'
+  date: '2026-12-24T16:32:37+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
   spec: tuning/default_uncertainty.yaml
@@ -90,7 +90,7 @@ provenance:
     saturation_margin: 0.0
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 24.2
+  wall_s: 36.5
   validation:
     scenario1:
       sat:
@@ -124,6 +124,7 @@ provenance:
             chatter: [0.09010006487369537, 0.13833069801330566, 0.012010418809950352]
             sat_frac: 0.025025146082043648
             max_tilt_deg: 16.6800594329834
+          tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
       tanh:
         paper:
           flights: 512
@@ -155,6 +156,7 @@ provenance:
             chatter: [0.09002278745174408, 0.13971687853336334, 0.01204462256282568]
             sat_frac: 0.02504701167345047
             max_tilt_deg: 16.678586959838867
+          tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
     scenario2:
       sat:
         paper:
@@ -187,6 +189,7 @@ provenance:
             chatter: [0.028373626992106438, 0.030441418290138245, 0.003898991271853447]
             sat_frac: 0.0
             max_tilt_deg: 5.496330261230469
+          tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
       tanh:
         paper:
           flights: 512
@@ -218,6 +221,7 @@ provenance:
             chatter: [0.028256166726350784, 0.030307745561003685, 0.003897883230820298]
             sat_frac: 0.0
             max_tilt_deg: 5.491580486297607
+          tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
     scenario3:
       sat:
         paper:
@@ -250,6 +254,7 @@ provenance:
             chatter: [20.20062255859375, 21.24243927001953, 1.28419828414917]
             sat_frac: 0.037608031183481216
             max_tilt_deg: 17.997068405151367
+          tilted: {limit_deg: 25.0, paper: 1, tuned: 0, only_paper: 1, only_tuned: 0}
       tanh:
         paper:
           flights: 512
@@ -281,20 +286,21 @@ provenance:
             chatter: [19.13765525817871, 20.017515182495117, 1.2736378908157349]
             sat_frac: 0.029919596388936043
             max_tilt_deg: 17.77501678466797
+          tilted: {limit_deg: 25.0, paper: 1, tuned: 0, only_paper: 1, only_tuned: 0}
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario1: tilt': {passed: true, detail: 'max 16.68 deg, limit 25 (the larger of 25 and the paper''s
-        16.64)'}
+    'scenario1: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
+        only paper 0: sign test p = 1, fails at <= 0.05); largest 16.68 vs 16.64 deg'}
     'scenario1: chattering': {passed: true, detail: 'U2..U4 1.40x, 1.01x, 1.19x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario2: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
-    'scenario2: tilt': {passed: true, detail: 'max 5.50 deg, limit 25 (the larger of 25 and the paper''s
-        6.02)'}
+    'scenario2: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
+        only paper 0: sign test p = 1, fails at <= 0.05); largest 5.50 vs 6.02 deg'}
     'scenario2: chattering': {passed: true, detail: 'U2..U4 0.85x, 0.87x, 1.36x the paper''s, limit 2x'}
     'scenario2: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario3: divergence': {passed: true, detail: tuned 124 vs paper 134 of 512}
-    'scenario3: tilt': {passed: true, detail: 'max 18.00 deg, limit 31.9 (the larger of 25 and the paper''s
-        31.90)'}
+    'scenario3: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 1 (only tuned 0,
+        only paper 1: sign test p = 1, fails at <= 0.05); largest 18.00 vs 31.90 deg'}
     'scenario3: chattering': {passed: true, detail: 'U2..U4 1.60x, 1.68x, 0.97x the paper''s, limit 2x'}
     'scenario3: saturation': {passed: true, detail: mean 0.0376 vs paper 0.0182 + 0.02}
   gate_passed: true

@@ -15,4 +15,5 @@ for s in 5 6 7; do
     --scenario scenario2 --scenario scenario3 --law sat --seeds 2 --horizon 25 --steps 1 \
     --validate 512 --seed "$s" --no-progress --out "$out/seed$s/tuned_gains.yaml" \
     > "$here/seed$s.txt" 2>&1
+  sed -i "s|$out|OUT|g" "$here/seed$s.txt"  # the scratch folder's name changes every run
 done
