@@ -98,26 +98,44 @@ def gate_figure(validation: dict, path):
     pl.save(fig, path)
 
 
+def validation_flight(prov: dict, name: str, index: int = 0, seed: int | None = None,
+                      horizon: float | None = None):
+    """(cfg, nominal, plant, turbulence key) of validation flight `index` of scenario `name`,
+    drawn as the gate of provenance `prov` drew it (its spec, overrides, horizon and dt), from
+    base seed `seed` (default the file's), flown with the `sat` law for `horizon` seconds (default
+    the gate's; the draws stay the gate's)."""
+    entries = uncertainty.apply_overrides(uncertainty.load_spec(prov["spec"]), prov["vary"])
+    cfg, nominal, spec, _ = training.scenario_spec(name, entries, prov["horizon"], prov["dt"],
+                                                   prov["settle"])
+    cfg = dataclasses.replace(cfg, disc="sat", horizon=cfg.horizon if horizon is None else horizon)
+    plants, keys = training.draw_flights(spec, prov["seed"] if seed is None else seed, index, 1,
+                                         nominal)
+    return cfg, nominal, jax.tree.map(lambda a: a[0], plants), keys[0]
+
+
+def fly_both(cfg, nominal, plant, key, paper, tuned) -> dict:
+    """{"paper", "tuned": trajectory (NumPy)} of one flight, the controller on the nominal model."""
+    return {who: jax.tree.map(np.asarray, simulate(cfg, plant, g, key, model_params=nominal))
+            for who, g in (("paper", paper), ("tuned", tuned))}
+
+
+def draw_flight(trajs: dict, nominal, title: str, out: Path, stem: str):
+    """Position errors, attitude and controls of both gain sets: out/STEM_{position, …}.png."""
+    curves = [pl.Curve(pl.Line(who, label, {"color": color}), trajs[who],
+                       np.asarray(nominal.x1d), np.asarray(nominal.x5d))
+              for who, label, color in (("paper", "paper gains", "tab:gray"),
+                                        ("tuned", "tuned gains", "tab:blue"))]
+    for kind, what in ((pl.POSITION_ERRORS, "position"), (pl.ATTITUDE, "attitude"),
+                       (pl.CONTROLS, "controls")):
+        pl.save(pl.figure(kind, curves, f"{title}: {what}"), out / f"{stem}_{what}.png")
+
+
 def flight_figures(prov: dict, paper, tuned, out: Path):
     """Validation flight 0 of each scenario, both gain sets, `sat` law."""
-    entries = uncertainty.load_spec(prov["spec"])
-    entries = uncertainty.apply_overrides(entries, prov["vary"])
     for name in prov["scenario"]:
-        cfg, nominal, spec, _ = training.scenario_spec(name, entries, prov["horizon"], prov["dt"],
-                                                       prov["settle"])
-        cfg = dataclasses.replace(cfg, disc="sat")
-        plants, keys = training.draw_flights(spec, prov["seed"], 0, 1, nominal)
-        plant = jax.tree.map(lambda a: a[0], plants)
-        curves = [pl.Curve(pl.Line(who, label, {"color": color}),
-                           jax.tree.map(np.asarray, simulate(cfg, plant, g, keys[0],
-                                                             model_params=nominal)),
-                           np.asarray(nominal.x1d), np.asarray(nominal.x5d))
-                  for who, g, label, color in (("paper", paper, "paper gains", "tab:gray"),
-                                               ("tuned", tuned, "tuned gains", "tab:blue"))]
-        for kind, what in ((pl.POSITION_ERRORS, "position"), (pl.ATTITUDE, "attitude"),
-                           (pl.CONTROLS, "controls")):
-            pl.save(pl.figure(kind, curves, f"{name}, validation flight 0 (sat): {what}"),
-                    out / f"{name}_flight0_{what}.png")
+        cfg, nominal, plant, key = validation_flight(prov, name)
+        draw_flight(fly_both(cfg, nominal, plant, key, paper, tuned), nominal,
+                    f"{name}, validation flight 0 (sat)", out, f"{name}_flight0")
 
 
 def main(argv=None) -> int:

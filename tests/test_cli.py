@@ -78,6 +78,7 @@ CASES = [
     # experiments: the paper's scenarios, the sensitivity map and the gradient-vs-CMA-ES study
     ("experiments.sensitivity", "--lead 0", "--lead must be positive"),
     ("experiments.tilt_check", "--flights missing.csv", "missing.csv"),
+    ("experiments.replay", "missing.yaml --scenario scenario1 --flight 0", "missing.yaml"),
     ("experiments.tilt_check", "--subset 0", "--subset and --draws must be at least 1"),
     ("experiments.scenario1", "--horizon 0 --out out", "--horizon"),
     ("experiments.scenario1", "--horizon nan --out out", "--horizon"),

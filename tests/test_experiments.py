@@ -11,6 +11,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import yaml
 
 from dobjax import paper_gains
 from dobjax.params import Gains
@@ -277,24 +278,55 @@ def test_tune_robust_presets_are_valid_tuner_commands(tmp_path):
     assert args["16var"].gate_scenario == ["scenario3"] and not args["16var"].tune_filters
 
 
+def _gate_file(path):
+    """A gains file (the paper's gains) with the provenance of a gate that flew 2 flights of 2 s
+    of scenario 1 (sat law), as the tuner writes it; returns the scenario's (cfg, nominal, spec,
+    settle)."""
+    from tuning import gate, training, uncertainty
+
+    entries = uncertainty.load_spec(uncertainty.DEFAULT_SPEC)
+    scen = training.scenario_spec("scenario1", entries, 2.0, 1e-3, 1.0, law="sat")
+    report = {"scenario1": gate.fly(*scen[:3], paper_gains(), paper_gains(), 2, 0, scen[3], 25.0)}
+    save_gains(path, paper_gains(), dict(
+        spec=str(uncertainty.DEFAULT_SPEC), vary=[], scenario=["scenario1"], horizon=2.0,
+        dt=1e-3, settle=1.0, seed=0, validation=report))
+    return scen
+
+
 def test_tune_robust_draws_a_gate_runs_figures_without_a_history(tmp_path):
     """`--plots-only` on a folder that holds a gains file from the gate's one-step run and no
     history (the headline's folder): the gate's bars and the flight figures, no cost curve."""
     from experiments import tune_robust
-    from tuning import gate, training, uncertainty
 
-    entries = uncertainty.load_spec(uncertainty.DEFAULT_SPEC)
-    cfg, nominal, spec, settle = training.scenario_spec("scenario1", entries, 2.0, 1e-3, 1.0,
-                                                        law="sat")
-    report = {"scenario1": gate.fly(cfg, nominal, spec, paper_gains(), paper_gains(), 2, 0,
-                                    settle, 25.0)}
-    save_gains(tmp_path / "tuned_gains.yaml", paper_gains(), dict(
-        spec=str(uncertainty.DEFAULT_SPEC), vary=[], scenario=["scenario1"], horizon=2.0,
-        dt=1e-3, settle=1.0, seed=0, validation=report))
+    _gate_file(tmp_path / "tuned_gains.yaml")
     assert tune_robust.main(["--plots-only", "--out", str(tmp_path)]) == 0
     drawn = sorted(p.name for p in tmp_path.glob("*.png"))
     assert drawn == ["gate.png"] + [f"scenario1_flight0_{w}.png"
                                     for w in ("attitude", "controls", "position")]
+
+
+def test_replay_flies_the_gates_validation_flight_again(tmp_path, capsys):
+    """Flight 1 of a two-flight gate on scenario 1, drawn again from the gains file's provenance:
+    its largest tilt is the sweep driver's figure of that flight (`montecarlo.run`, the gate's
+    path), and `main` prints both gain sets per horizon and draws the longest one's figures."""
+    from experiments import replay, tune_robust
+    from tuning import montecarlo
+
+    path = tmp_path / "g.yaml"
+    cfg, nominal, spec, settle = _gate_file(path)
+    prov = yaml.safe_load(path.read_text())["provenance"]
+    want = montecarlo.run(cfg, nominal, {"paper": paper_gains()}, spec, 2, seed=0,
+                          settle=settle).metrics["paper"]["max_tilt_deg"][1]
+    flown = tune_robust.fly_both(*tune_robust.validation_flight(prov, "scenario1", 1),
+                                 paper_gains(), paper_gains())
+    assert replay.summary(flown["tuned"])["max_tilt_deg"] == pytest.approx(want, rel=1e-9)
+    assert replay.main([str(path), "--scenario", "scenario1", "--flight", "1", "--horizon", "1",
+                        "2", "--out", str(tmp_path / "fig")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [x.split(":")[0] for x in lines] == [f"scenario1 flight 1 ({h} s), {w}"
+                                                for h in (1, 2) for w in ("paper", "tuned")]
+    assert sorted(p.name for p in (tmp_path / "fig").iterdir()) == [
+        f"scenario1_flight1_{w}.png" for w in ("attitude", "controls", "position")]
 
 
 def test_divergence_causes_authority_is_the_failed_rotors_share_of_the_hover_thrust():
