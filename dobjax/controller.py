@@ -9,8 +9,9 @@ and no reference prefilters H1, H5: the set-point enters directly with zero deri
 
 Beyond the paper, the law's output U_d passes through the actuator lead (`lead`, docs/lead.md),
 eq (56)'s cross term g2ᵀ z22 is weighted by `Gains.cross` (docs/cross.md), and the law may read
-the DOB's estimate through a clipped lead (`dhat_lead`, docs/dhat_lead.md). With `lead` and
-`cross` at 1 and `dlead` at 0, their defaults, the law is the paper's exactly.
+the DOB's estimate through a clipped lead (`dhat_lead`, docs/dhat_lead.md), and the DOB may take
+the rotors' limits into the wrench it assumes applied (`dob_input`, docs/dob_sat.md). With `lead`
+and `cross` at 1 and `dlead` and `dob_sat` at 0, their defaults, the law is the paper's exactly.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 
-from dobjax import model, observer
+from dobjax import faults, model, observer
 from dobjax.filters import Filter, at_rest, filter_rate
 from dobjax.params import Config, Gains, Params
 from dobjax.vec import mm, mtv, mv, stack, unstack
@@ -92,13 +93,23 @@ def dhat_lead(dhat, q, gains: Gains):
     return dhat + ahead, gains.dlead_w * e
 
 
+def dob_input(U, gains: Gains, params: Params, cfg: Config):
+    """The wrench the DOB takes as applied (docs/dob_sat.md): U + w (sat(U) − U) per wrench
+    channel, w = `gains.dob_sat`, sat(U) the wrench of the rotor thrusts limited to [0, T_max]
+    of the model (`faults.saturate`, smooth with the tanh law, as the plant's limit). At w = 0,
+    the default, it is U, the command the motors receive: the paper's DOB (eq 27)."""
+    w = jnp.asarray(gains.dob_sat)
+    return U + w * (faults.saturate(U, params, smooth=cfg.disc == "tanh") - U)
+
+
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """Control law, actuator lead and controller dynamics. Returns (U (4,), CtrlState rate,
-    d̂ (6,)). The DOB is driven by U, the command the motors receive."""
+    d̂ (6,)). The DOB is driven by U, the command the motors receive, or with `dob_sat` by the
+    wrench it takes as applied (`dob_input`)."""
     t = model.terms(X, params)  # one evaluation for the law and the DOB's f(x, u)
     U_d, dH, dw, dhat, dq = law(X, t, cs, gains, params, cfg)
     U, du = lead(U_d, cs.u, gains.lead, params)
-    dz = observer.rate(dhat, X, U, gains.Ld, params, t)
+    dz = observer.rate(dhat, X, dob_input(U, gains, params, cfg), gains.Ld, params, t)
     return U, CtrlState(dH, dw, dz, du, dq), dhat
 
 

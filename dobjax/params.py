@@ -70,7 +70,9 @@ class Gains(NamedTuple):
     `dlead`, `dlead_w` and `dlead_clip` are the lead on the DOB's estimate
     (`controller.dhat_lead`, docs/dhat_lead.md): per channel, the law reads d̂ ahead by about
     τ = `dlead` seconds, through a low-pass at ω = `dlead_w`, the correction clipped at
-    ±`dlead_clip`. The defaults (lead 1, cross 1, dlead 0) are the paper's law exactly.
+    ±`dlead_clip`. `dob_sat` is, per wrench channel, the weight w with which the DOB takes the
+    rotors' limits into the wrench it assumes applied (`controller.dob_input`, docs/dob_sat.md).
+    The defaults (lead 1, cross 1, dlead 0, dob_sat 0) are the paper's law exactly.
     """
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
@@ -85,6 +87,8 @@ class Gains(NamedTuple):
     dlead: jnp.ndarray = np.zeros(6)
     dlead_w: float = 20.0  # the lead's low-pass ω [rad/s]
     dlead_clip: float = 0.3  # bound c on the lead's correction, in d̂'s units [N, N m]
+    # (4,) weight w per wrench channel U1..U4 of the rotor limits in the DOB's input [-]; 0: none
+    dob_sat: jnp.ndarray = np.zeros(4)
 
 
 def paper_gains() -> Gains:
@@ -233,9 +237,10 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
 
 
 GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (4,),
-               "cross": (), "dlead": (6,), "dlead_w": (), "dlead_clip": ()}
+               "cross": (), "dlead": (6,), "dlead_w": (), "dlead_clip": (), "dob_sat": (4,)}
 
-NON_NEGATIVE = ("l", "cross", "dlead")  # may be 0: no discontinuous term, cross term, d̂ lead
+# may be 0: no discontinuous term, cross term, d̂ lead, rotor limits in the DOB's input
+NON_NEGATIVE = ("l", "cross", "dlead", "dob_sat")
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:

@@ -687,7 +687,10 @@ def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(
     np.testing.assert_array_equal(again.dlead, np.zeros(6))
     np.testing.assert_allclose(again.a[1:4], np.asarray(got.a)[1:4] * [4.0, 2.0], rtol=1e-12)
     np.testing.assert_allclose(again.a[[0, 4, 5]], np.asarray(got.a)[[0, 4, 5]], rtol=1e-12)
-    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x", "Ld6=0", "dlead5=-0.1"):
+    assert blend.main(["paper", "paper", "--t", "0", "--set", "dob_sat2=1", "--set",
+                       "dob_sat3=0.5", "--out", str(tmp_path / "dob.yaml")]) == 0
+    np.testing.assert_array_equal(load_gains(tmp_path / "dob.yaml").dob_sat, [0, 1, 0.5, 0])
+    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x", "Ld6=0", "dlead5=-0.1", "dob_sat1=-1"):
         status, err = _cli_in_process(
             blend.main, ["paper", "paper", "--t", "0", "--set", bad, "--out",
                          str(tmp_path / "no.yaml")], capsys)

@@ -17,7 +17,7 @@ def _odd_gains():
                       Ld=np.array([4.0, 4.5, 5.0, 1 / 7, 4.0, 4.0]),
                       lead=np.array([np.e / 2, 1.1, 1 / 3, 2.0]), cross=1 / 3,
                       dlead=np.array([0.1, 1 / 3, 0.0, 0.0, 0.2, 0.0]), dlead_w=7 * np.pi,
-                      dlead_clip=1 / 7)
+                      dlead_clip=1 / 7, dob_sat=np.array([0.0, 1 / 3, 1.0, np.pi]))
 
 
 def test_round_trip_is_exact(tmp_path):
@@ -78,6 +78,7 @@ BAD = {
     "negative_cross": (yaml.safe_dump(_good_doc() | {"cross": -0.5}), "cross"),
     "negative_dlead": (yaml.safe_dump(_good_doc() | {"dlead": [0.2, -0.1, 0, 0, 0, 0]}), "dlead"),
     "short_dlead": (yaml.safe_dump(_good_doc() | {"dlead": [0.2, 0.2]}), "dlead"),
+    "negative_dob_sat": (yaml.safe_dump(_good_doc() | {"dob_sat": [0, -1.0, 0, 0]}), "dob_sat"),
     "zero_dlead_w": (yaml.safe_dump(_good_doc() | {"dlead_w": 0.0}), "dlead_w"),
     "zero_dlead_clip": (yaml.safe_dump(_good_doc() | {"dlead_clip": 0.0}), "dlead_clip"),
 }
@@ -93,6 +94,7 @@ def test_file_without_lead_or_cross_flies_the_paper_law(tmp_path):
     g = load_gains(path)
     np.testing.assert_array_equal(g.lead, np.ones(4))
     assert g.cross == 1.0 and np.all(np.asarray(g.dlead) == 0.0)
+    np.testing.assert_array_equal(g.dob_sat, np.zeros(4))
     path.write_text(yaml.safe_dump(_good_doc() | {"cross": 0.0}))
     assert load_gains(path).cross == 0.0
 
@@ -101,9 +103,10 @@ def test_one_lead_ratio_in_a_file_leads_all_four_channels(tmp_path):
     """A file from before the lead was per channel gives one ratio: every wrench channel gets it,
     and the file written back gives it four times."""
     path = tmp_path / "scalar_lead.yaml"
-    path.write_text(yaml.safe_dump(_good_doc() | {"lead": 1.25}))
+    path.write_text(yaml.safe_dump(_good_doc() | {"lead": 1.25, "dob_sat": 1.0}))
     g = load_gains(path)
     np.testing.assert_array_equal(g.lead, np.full(4, 1.25))
+    np.testing.assert_array_equal(g.dob_sat, np.ones(4))  # one weight: all four channels too
     save_gains(tmp_path / "back.yaml", g)
     assert yaml.safe_load((tmp_path / "back.yaml").read_text())["lead"] == [1.25] * 4
 

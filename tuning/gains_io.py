@@ -13,6 +13,8 @@ File layout:
                        # optional, default 0: the paper's law
     dlead_w: float     # that lead's low-pass [rad/s]; optional, default 20
     dlead_clip: float  # bound on that lead's correction [N, N m]; optional, default 0.3
+    dob_sat: [4 floats]  # weight of the rotor limits in the DOB's input per wrench channel U1..U4
+                         # (docs/dob_sat.md); one float means all four; optional, default 0
     provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
 Floats are written with `repr`, so a round trip is exact.
 """
@@ -32,16 +34,18 @@ KEYS = tuple(GAIN_SHAPES) + ("provenance",)
 # Each scalar gain by the name the docs and tables give it, {name: (field, index; None: a scalar
 # field)}: k1…k6, l2, l4, l6 (eqs 49, 65, 80), the DOB's L_d1…L_d6 (x, y, roll, pitch, z, yaw), ε,
 # the actuator lead lead1…lead4 (thrust, roll, pitch, yaw moment; docs/lead.md), eq (56)'s cross
-# weight (docs/cross.md), and the lead on the DOB's estimate: τ per channel dlead1…dlead6,
-# dlead_w, dlead_clip (docs/dhat_lead.md).
+# weight (docs/cross.md), the lead on the DOB's estimate: τ per channel dlead1…dlead6,
+# dlead_w, dlead_clip (docs/dhat_lead.md), and the rotor limits' weight in the DOB's input per
+# wrench channel dob_sat1…dob_sat4 (docs/dob_sat.md).
 SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
                 | {f"l{2 * i + 2}": ("l", i) for i in range(3)}
                 | {f"Ld{i + 1}": ("Ld", i) for i in range(6)}
                 | {name: (name, None) for name in ("eps", "cross")}
                 | {f"lead{i + 1}": ("lead", i) for i in range(4)}
                 | {f"dlead{i + 1}": ("dlead", i) for i in range(6)}
-                | {name: (name, None) for name in ("dlead_w", "dlead_clip")})
-BROADCAST = ("lead",)  # a file may give one value for every channel of these
+                | {name: (name, None) for name in ("dlead_w", "dlead_clip")}
+                | {f"dob_sat{i + 1}": ("dob_sat", i) for i in range(4)})
+BROADCAST = ("lead", "dob_sat")  # a file may give one value for every channel of these
 
 
 class GainsError(ValueError):
