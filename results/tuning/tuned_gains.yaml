@@ -16,8 +16,9 @@ cross: 1.003851075345692
 dlead: [0.2944812222851224, 0.15807549310212918, 0.0, 0.0, 0.13139449958708027, 0.0]
 dlead_w: 20.0
 dlead_clip: 0.3
+dob_sat: [0.0, 1.0, 1.0, 1.0]
 provenance:
-  date: '2026-12-24T16:32:37+00:00'
+  date: '2026-12-24T17:40:47+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
   spec: tuning/default_uncertainty.yaml
@@ -61,8 +62,8 @@ provenance:
   validation_flights: [0, 512]
   steps: 1
   best_step: 0
-  loss_start: 0.6521033048629761
-  loss_best: 0.6521033048629761
+  loss_start: 0.682501494884491
+  loss_best: 0.682501494884491
   monitor_flights: [1610612736, 1610612736]
   monitor_loss_start: null
   monitor_loss_best: null
@@ -90,7 +91,7 @@ provenance:
     saturation_margin: 0.0
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 36.5
+  wall_s: 14.6
   validation:
     scenario1:
       sat:
@@ -108,11 +109,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 3.0829693962459714, p50: 2.9444496612995863, p95: 5.13924399856478, p99: 6.052411422133442}
-          tilt_deg: {p95: 10.351240968704223, max: 16.6800594329834}
-          chatter: [0.09010006563039497, 0.138330692978343, 0.012010418338832096]
-          sat_frac: {mean: 0.025025146089319605, max: 0.529788076877594}
-          margin_min: [0.9930419921875, 3.9375457763671875, 0.22546184062957764]
+          rms_late_mm: {mean: 3.0804049722519267, p50: 2.944455365650356, p95: 5.120681296102703, p99: 6.0475804377347195}
+          tilt_deg: {p95: 10.351235771179198, max: 16.680055618286133}
+          chatter: [0.0901009519220679, 0.13786308276030468, 0.011888669798281626]
+          sat_frac: {mean: 0.025178209980367683, max: 0.5341863036155701}
+          margin_min: [0.9930423498153687, 3.9373512268066406, 0.22546184062957764]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -121,9 +122,9 @@ provenance:
             sat_frac: 0.024914253503084183
             max_tilt_deg: 16.643461227416992
           tuned:
-            chatter: [0.09010006487369537, 0.13833069801330566, 0.012010418809950352]
-            sat_frac: 0.025025146082043648
-            max_tilt_deg: 16.6800594329834
+            chatter: [0.09010095149278641, 0.13786306977272034, 0.011888669803738594]
+            sat_frac: 0.02517821080982685
+            max_tilt_deg: 16.680055618286133
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
       tanh:
         paper:
@@ -140,11 +141,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 3.0946774181757064, p50: 2.9488037107512355, p95: 5.187252745963633, p99: 6.072426894679664}
-          tilt_deg: {p95: 10.348584222793578, max: 16.678586959838867}
-          chatter: [0.09002278993284563, 0.139716876874445, 0.012044622429129959]
-          sat_frac: {mean: 0.025047012319191708, max: 0.529788076877594}
-          margin_min: [0.9930999875068665, 3.9891700744628906, 0.23800301551818848]
+          rms_late_mm: {mean: 3.0915938855287095, p50: 2.948799403384328, p95: 5.173663632012903, p99: 6.062982622534034}
+          tilt_deg: {p95: 10.348585271835326, max: 16.678585052490234}
+          chatter: [0.09002409053937299, 0.13907488894619746, 0.011900358423190482]
+          sat_frac: {mean: 0.02511885862077179, max: 0.5329868197441101}
+          margin_min: [0.9930999279022217, 3.9668636322021484, 0.23800313472747803]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -153,9 +154,9 @@ provenance:
             sat_frac: 0.02486349269747734
             max_tilt_deg: 16.642900466918945
           tuned:
-            chatter: [0.09002278745174408, 0.13971687853336334, 0.01204462256282568]
-            sat_frac: 0.02504701167345047
-            max_tilt_deg: 16.678586959838867
+            chatter: [0.09002409130334854, 0.1390748769044876, 0.011900357902050018]
+            sat_frac: 0.025118857622146606
+            max_tilt_deg: 16.678585052490234
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
     scenario2:
       sat:
@@ -173,11 +174,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 392.9638784029521, p50: 392.9116725921631, p95: 393.51554214954376, p99: 393.6204716563225}
-          tilt_deg: {p95: 5.413451242446899, max: 5.496330261230469}
-          chatter: [0.02837362624995876, 0.030441417799011106, 0.0038989910499367397]
+          rms_late_mm: {mean: 392.9638786939904, p50: 392.9116725921631, p95: 393.51554214954376, p99: 393.6204716563225}
+          tilt_deg: {p95: 5.413451504707337, max: 5.496330261230469}
+          chatter: [0.02837364457809599, 0.03044139506528154, 0.0038989902295725187]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [1.2953225374221802, 22.485002517700195, 1.8110238313674927]
+          margin_min: [1.2953217029571533, 22.48499298095703, 1.8110238313674927]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -186,7 +187,7 @@ provenance:
             sat_frac: 0.0
             max_tilt_deg: 6.021259784698486
           tuned:
-            chatter: [0.028373626992106438, 0.030441418290138245, 0.003898991271853447]
+            chatter: [0.02837364375591278, 0.030441395938396454, 0.0038989901077002287]
             sat_frac: 0.0
             max_tilt_deg: 5.496330261230469
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
@@ -205,11 +206,11 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 392.9655040265061, p50: 392.91319251060486, p95: 393.5191869735718, p99: 393.6260858178139}
+          rms_late_mm: {mean: 392.9655038518831, p50: 392.91319251060486, p95: 393.5191869735718, p99: 393.62610906362534}
           tilt_deg: {p95: 5.409671926498413, max: 5.491580486297607}
-          chatter: [0.02825616842164891, 0.030307745735626668, 0.0038978831948952575]
+          chatter: [0.028256163277546875, 0.030307760807772866, 0.00389788270695135]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [1.2953901290893555, 22.47201919555664, 1.8108429908752441]
+          margin_min: [1.2953901290893555, 22.47201156616211, 1.8108429908752441]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -218,7 +219,7 @@ provenance:
             sat_frac: 0.0
             max_tilt_deg: 6.009801864624023
           tuned:
-            chatter: [0.028256166726350784, 0.030307745561003685, 0.003897883230820298]
+            chatter: [0.028256164863705635, 0.03030776046216488, 0.003897882765159011]
             sat_frac: 0.0
             max_tilt_deg: 5.491580486297607
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
@@ -228,79 +229,79 @@ provenance:
           flights: 512
           diverged: 134
           divergence_ci95: [0.225518645748377, 0.30146780361955927]
-          rms_late_mm: {mean: 11.65083306225598, p50: 11.345192324370146, p95: 16.748116910457604, p99: 19.448268972337246}
-          tilt_deg: {p95: 12.632902765274046, max: 31.900859832763672}
-          chatter: [12.683481433404186, 12.734400277415281, 1.3247465808240195]
+          rms_late_mm: {mean: 11.650832449997623, p50: 11.3451830111444, p95: 16.748073976486918, p99: 19.448270816355944}
+          tilt_deg: {p95: 12.632909393310547, max: 31.90269660949707}
+          chatter: [12.683481317348582, 12.7344003152595, 1.3247465839777044]
           sat_frac: {mean: 0.018183202768562647, max: 0.2746901214122772}
-          margin_min: [-3.2478904724121094, -119.42353820800781, -3.7165141105651855]
+          margin_min: [-3.2480316162109375, -119.4359130859375, -3.7165141105651855]
           bounds_hold: 0.07407407407407407
         tuned:
           flights: 512
-          diverged: 124
-          divergence_ci95: [0.2070878370212539, 0.2811270098358575]
-          rms_late_mm: {mean: 8.950755007315388, p50: 8.535394910722971, p95: 13.959524035453795, p99: 16.772167682647698}
-          tilt_deg: {p95: 13.366269397735595, max: 17.997068405151367}
-          chatter: [20.392205041708404, 21.363852857314434, 1.2901269767395]
-          sat_frac: {mean: 0.04577653460233405, max: 0.3890443742275238}
-          margin_min: [-1.82246994972229, -41.58600616455078, -6.4283037185668945]
-          bounds_hold: 0.023195876288659795
+          diverged: 104
+          divergence_ci95: [0.1705465380866688, 0.2401251037487928]
+          rms_late_mm: {mean: 9.102748474106193, p50: 8.66633653640747, p95: 13.959085894748569, p99: 18.513028044253588}
+          tilt_deg: {p95: 13.382389068603516, max: 64.82769012451172}
+          chatter: [20.58853112716301, 21.48680995726118, 1.296971253758552]
+          sat_frac: {mean: 0.05443802835218901, max: 0.5337864756584167}
+          margin_min: [-21.50754737854004, -2387.826904296875, -10.275457382202148]
+          bounds_hold: 0.022058823529411766
         paired:
-          flights: 364
+          flights: 367
           paper:
-            chatter: [12.601146697998047, 12.648221969604492, 1.3192543983459473]
-            sat_frac: 0.01816086657345295
-            max_tilt_deg: 31.900859832763672
+            chatter: [12.629240036010742, 12.676498413085938, 1.3213140964508057]
+            sat_frac: 0.01818128302693367
+            max_tilt_deg: 31.90269660949707
           tuned:
-            chatter: [20.20062255859375, 21.24243927001953, 1.28419828414917]
-            sat_frac: 0.037608031183481216
-            max_tilt_deg: 17.997068405151367
-          tilted: {limit_deg: 25.0, paper: 1, tuned: 0, only_paper: 1, only_tuned: 0}
+            chatter: [20.22551727294922, 21.262372970581055, 1.2857770919799805]
+            sat_frac: 0.03695415332913399
+            max_tilt_deg: 64.82769012451172
+          tilted: {limit_deg: 25.0, paper: 1, tuned: 1, only_paper: 1, only_tuned: 1}
       tanh:
         paper:
           flights: 512
           diverged: 171
           divergence_ci95: [0.29450183733367963, 0.37593954132430873]
-          rms_late_mm: {mean: 11.7422748490884, p50: 11.33869681507349, p95: 17.116613686084747, p99: 20.87397277355194}
-          tilt_deg: {p95: 12.851602554321289, max: 29.086111068725586}
-          chatter: [11.806026945365838, 11.899327587172433, 1.3088388490187457]
+          rms_late_mm: {mean: 11.742268376259947, p50: 11.338693089783192, p95: 17.116516828536987, p99: 20.873971283435825}
+          tilt_deg: {p95: 12.851597785949707, max: 29.093475341796875}
+          chatter: [11.806026928585645, 11.899327143895661, 1.3088388373075692]
           sat_frac: {mean: 0.015896280727668768, max: 0.18592563271522522}
-          margin_min: [-5.882650852203369, -173.74285888671875, -3.549250602722168]
+          margin_min: [-5.883750915527344, -173.7077178955078, -3.549251079559326]
           bounds_hold: 0.0967741935483871
         tuned:
           flights: 512
-          diverged: 139
-          divergence_ci95: [0.23477045990317524, 0.31160179072017347]
-          rms_late_mm: {mean: 8.985402480132338, p50: 8.570426143705845, p95: 13.685586862266058, p99: 18.339619860053055}
-          tilt_deg: {p95: 13.052590179443357, max: 17.77501678466797}
-          chatter: [19.49398470691957, 20.302958721130206, 1.2902365000893539]
-          sat_frac: {mean: 0.04184706806737041, max: 0.38744503259658813}
-          margin_min: [-1.8127782344818115, -36.982078552246094, -6.142205238342285]
-          bounds_hold: 0.029490616621983913
+          diverged: 128
+          divergence_ci95: [0.21444818972233134, 0.28927529813911007]
+          rms_late_mm: {mean: 9.010483870345828, p50: 8.607697207480669, p95: 13.71250529773533, p99: 17.589088138192896}
+          tilt_deg: {p95: 13.086550045013425, max: 17.865583419799805}
+          chatter: [19.517316934963066, 20.27214544514815, 1.2878830581903458]
+          sat_frac: {mean: 0.04827339865247874, max: 0.5353858470916748}
+          margin_min: [-1.812474250793457, -59.278564453125, -6.139107704162598]
+          bounds_hold: 0.028645833333333332
         paired:
           flights: 339
           paper:
             chatter: [11.796095848083496, 11.891674041748047, 1.308119535446167]
             sat_frac: 0.015866219997406006
-            max_tilt_deg: 29.086111068725586
+            max_tilt_deg: 29.093475341796875
           tuned:
-            chatter: [19.13765525817871, 20.017515182495117, 1.2736378908157349]
-            sat_frac: 0.029919596388936043
-            max_tilt_deg: 17.77501678466797
+            chatter: [19.133869171142578, 20.00535011291504, 1.2730869054794312]
+            sat_frac: 0.029102224856615067
+            max_tilt_deg: 17.865583419799805
           tilted: {limit_deg: 25.0, paper: 1, tuned: 0, only_paper: 1, only_tuned: 0}
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
     'scenario1: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
         only paper 0: sign test p = 1, fails at <= 0.05); largest 16.68 vs 16.64 deg'}
-    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.40x, 1.01x, 1.19x the paper''s, limit 2x'}
+    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.40x, 1.01x, 1.18x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario2: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
     'scenario2: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
         only paper 0: sign test p = 1, fails at <= 0.05); largest 5.50 vs 6.02 deg'}
     'scenario2: chattering': {passed: true, detail: 'U2..U4 0.85x, 0.87x, 1.36x the paper''s, limit 2x'}
     'scenario2: bounds': {passed: true, detail: hold on 100.00 % of flights}
-    'scenario3: divergence': {passed: true, detail: tuned 124 vs paper 134 of 512}
-    'scenario3: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 1 (only tuned 0,
-        only paper 1: sign test p = 1, fails at <= 0.05); largest 18.00 vs 31.90 deg'}
+    'scenario3: divergence': {passed: true, detail: tuned 104 vs paper 134 of 512}
+    'scenario3: tilt': {passed: true, detail: '1 flights past 25 deg vs the paper''s 1 (only tuned 1,
+        only paper 1: sign test p = 0.75, fails at <= 0.05); largest 64.83 vs 31.90 deg'}
     'scenario3: chattering': {passed: true, detail: 'U2..U4 1.60x, 1.68x, 0.97x the paper''s, limit 2x'}
-    'scenario3: saturation': {passed: true, detail: mean 0.0376 vs paper 0.0182 + 0.02}
+    'scenario3: saturation': {passed: true, detail: mean 0.0370 vs paper 0.0182 + 0.02}
   gate_passed: true
