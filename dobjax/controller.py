@@ -99,7 +99,7 @@ def dob_input(U, gains: Gains, params: Params, cfg: Config):
     of the model (`faults.saturate`, smooth with the tanh law, as the plant's limit). At w = 0,
     the default, it is U, the command the motors receive: the paper's DOB (eq 27)."""
     w = jnp.asarray(gains.dob_sat)
-    return U + w * (faults.saturate(U, params, smooth=cfg.disc == "tanh") - U)
+    return U + w * (faults.saturate(U, params, cfg) - U)
 
 
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):

@@ -12,7 +12,7 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
-from dobjax.params import Params
+from dobjax.params import Config, Params
 from dobjax.vec import array, mv, stack, unstack
 
 
@@ -55,9 +55,10 @@ def limit_thrust(T, params: Params, smooth: bool):
     return w * (jax.nn.softplus(T / w) - jax.nn.softplus((T - params.thrust_max) / w))
 
 
-def saturate(U, params: Params, smooth: bool):
-    """The wrench of the limited rotor thrusts: Mix · limit(Mix⁻¹ U). (4,)"""
-    return mv(mixer(params), limit_thrust(unmix(U, params), params, smooth))
+def saturate(U, params: Params, cfg: Config):
+    """The wrench of the limited rotor thrusts: Mix · limit(Mix⁻¹ U), the limit smooth with the
+    tanh law (a saturated rotor keeps a gradient), exact otherwise. (4,)"""
+    return mv(mixer(params), limit_thrust(unmix(U, params), params, smooth=cfg.disc == "tanh"))
 
 
 def failure_matrix(lam, params: Params):

@@ -82,7 +82,7 @@ def motors(U, cfg: Config, params: Params):
     """The wrench the motors are driven to for the command U: U itself, or with
     `cfg.actuator_limits` each rotor limited to [0, thrust_max] (smoothly with tanh)."""
     if cfg.actuator_limits:
-        return faults.saturate(U, params, smooth=cfg.disc == "tanh")
+        return faults.saturate(U, params, cfg)
     return U
 
 
