@@ -23,7 +23,7 @@ def test_the_dob_takes_the_wrench_of_the_limited_rotors(w):
     """Rotor 1 commanded 2 N past T_max and rotor 3 to −1 N: the DOB takes, per channel, w of
     the way from the command to the wrench of (T_max, 5, 0, 6); within the limits the command
     itself."""
-    p, cfg = Params(), Config(disc="sat")
+    p, cfg = Params(), Config(disc="sat", actuator_limits=True)
     over = np.array([p.thrust_max + 2.0, 5.0, -1.0, 6.0])
     U, U_lim = _wrench(over, p), _wrench(np.array([p.thrust_max, 5.0, 0.0, 6.0]), p)
     got = np.asarray(dob_input(U, paper_gains()._replace(dob_sat=w), p, cfg))
@@ -36,7 +36,8 @@ def test_the_dob_takes_the_wrench_of_the_limited_rotors(w):
 def test_at_zero_weight_the_dob_takes_the_command():
     p = Params()
     U = _wrench(np.array([p.thrust_max + 2.0, 5.0, -1.0, 6.0]), p)
-    np.testing.assert_array_equal(np.asarray(dob_input(U, paper_gains(), p, Config())), U)
+    np.testing.assert_array_equal(np.asarray(dob_input(U, paper_gains(), p,
+                                                      Config(actuator_limits=True))), U)
 
 
 def test_a_flight_whose_rotors_stay_within_their_limits_is_the_same_flight():

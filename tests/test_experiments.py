@@ -690,7 +690,13 @@ def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(
     assert blend.main(["paper", "paper", "--t", "0", "--set", "dob_sat2=1", "--set",
                        "dob_sat3=0.5", "--out", str(tmp_path / "dob.yaml")]) == 0
     np.testing.assert_array_equal(load_gains(tmp_path / "dob.yaml").dob_sat, [0, 1, 0.5, 0])
-    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x", "Ld6=0", "dlead5=-0.1", "dob_sat1=-1"):
+    assert blend.main([str(tmp_path / "dob.yaml"), "paper", "--t", "0.5", "--set", "yaw_yield=1",
+                       "--out", str(tmp_path / "yaw.yaml")]) == 0
+    yaw = load_gains(tmp_path / "yaw.yaml")  # A's dob_sat kept through the blend, the yield set
+    assert yaw.yaw_yield == 1.0
+    np.testing.assert_array_equal(yaw.dob_sat, [0, 1, 0.5, 0])
+    for bad in ("Ld7=4", "Ld6=-1", "Ld6=x", "Ld6=0", "dlead5=-0.1", "dob_sat1=-1",
+                "yaw_yield=-1"):
         status, err = _cli_in_process(
             blend.main, ["paper", "paper", "--t", "0", "--set", bad, "--out",
                          str(tmp_path / "no.yaml")], capsys)
