@@ -373,6 +373,49 @@ def test_divergence_causes_splits_the_flights_with_room_by_lag_pole_and_noise():
                     "| g | ≥ 30 | – | 0 / 1 (0%) | – |"]
 
 
+def test_divergence_causes_counts_the_kept_flights_that_let_their_heading_go():
+    """Hand-counted: of the flights kept, those past 10° of RMS heading error, in their ρ bin;
+    a lost flight does not count, however far it turned."""
+    import types
+
+    from dobjax.params import Params
+    from experiments import divergence_causes as dc
+
+    p = Params()
+    hover = p.m * p.g / 4
+    draws = {"m": np.full(5, p.m), "thrust_max": np.full(5, hover / 0.5),  # ρ = 2 λ
+             "lam": np.array([0.45, 0.45, 0.7, 0.7, 0.45])}  # ρ 0.9, 0.9, 1.4, 1.4, 0.9
+    result = types.SimpleNamespace(draws=draws, metrics={"g": {
+        "diverged": np.array([False, False, False, False, True]),
+        "rms_psi_deg": np.array([40.0, 2.0, 11.0, 9.0, 90.0])}})
+    rows = dc.spin_table(result, 10.0).splitlines()
+    assert rows[2] == "| g | 1 / 2 | 0 / 0 | 0 / 0 | 0 / 0 | 1 / 2 |"
+
+
+def test_divergence_causes_counts_two_sweeps_flight_by_flight():
+    """Hand-counted cross-tab of the last gains set of each: held 0, let go 1, lost 2, flight by
+    flight (a: 0 1 2 0, b: 0 0 2 2 → (held, held), (let go, held), (lost, lost), (held, lost));
+    sweeps of other flights are refused."""
+    import types
+
+    from experiments import divergence_causes as dc
+
+    draws = {"m": np.ones(4), "lam": np.full(4, 0.6), "thrust_max": np.full(4, 11.0)}
+
+    def sweep(diverged, psi, d=draws):
+        return types.SimpleNamespace(draws=d, metrics={
+            "paper": {"diverged": np.zeros(4, bool), "rms_psi_deg": np.zeros(4)},
+            "tuned": {"diverged": np.array(diverged), "rms_psi_deg": np.array(psi)}})
+
+    a = sweep([False, False, True, False], [1.0, 30.0, 50.0, 2.0])
+    b = sweep([False, False, True, True], [1.0, 3.0, 0.0, 0.0])
+    rows = dc.against_table(a, b, 10.0).splitlines()[2:]
+    assert [r.split(" | ")[1:] for r in rows] == [["1", "0", "1 |"], ["1", "0", "0 |"],
+                                                  ["0", "0", "1 |"]]
+    with pytest.raises(ValueError, match="same flights"):
+        dc.against_table(a, sweep([False] * 4, [0.0] * 4, draws | {"m": np.full(4, 2.0)}), 10.0)
+
+
 def test_divergence_causes_refuses_a_sweep_without_motor_limits(tmp_path):
     """A scenario-1 flights.csv has no thrust_max or noise column: one clear error, exit 2."""
     from tuning.flight_metrics import METRICS

@@ -13,7 +13,7 @@ import yaml
 from dobjax import metrics, scenarios
 from dobjax.params import paper_gains
 from tuning import cost, gate, montecarlo, optimize, training, uncertainty
-from tuning.flight_metrics import CHATTER_COLS
+from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
 from tuning.gains_io import load_gains
 
 HORIZON = 1.5  # longer than metrics.T_SKIP, so the bound-condition path is exercised
@@ -219,6 +219,7 @@ def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilte
     def figs(k):
         return dict(flights=100, diverged=k, divergence_ci95=[0, 1],
                     rms_late_mm=dict(mean=1, p50=1, p95=1, p99=1), tilt_deg=dict(p95=5, max=6),
+                    heading_deg=dict(p50=0.5, p95=1.0),
                     chatter=[1.0, 1.0, 1.0], sat_frac=dict(mean=0, max=0), margin_min=[1, 1, 1],
                     bounds_hold=1.0)
 
@@ -227,6 +228,19 @@ def _gate_report(diverged=(0, 0), chatter=(1.0, 1.0, 1.0), sat=(0.0, 0.0), tilte
                 tilted=dict(limit_deg=25.0, paper=3 + tilted[0], tuned=3 + tilted[1],
                             only_paper=tilted[0], only_tuned=tilted[1]))
     return {"sat": {"paper": figs(diverged[0]), "tuned": figs(diverged[1]), "paired": pair}}
+
+
+def test_gate_figures_read_the_flights_kept_and_the_table_prints_the_heading():
+    """Five flights, the last diverged: the heading's p50 / p95 are those of 1, 2, 3, 4° (2.5,
+    and 3.85 by linear interpolation, by hand), not of the 100° the lost flight flew."""
+    m = {c: np.ones(5) for c in CHATTER_COLS + MARGIN_COLS + ("sat_frac", "max_tilt_deg")}
+    m |= dict(diverged=np.array([0, 0, 0, 0, 1]), rms_pos_m=np.full(5, 0.01),
+              rms_psi_deg=np.array([4.0, 1.0, 3.0, 2.0, 100.0]))
+    f = gate.figures(m)
+    assert f["heading_deg"] == dict(p50=2.5, p95=pytest.approx(3.85))
+    row = next(r for r in gate.table("s", {law: {"paper": f, "tuned": f} for law in gate.LAWS})
+               .splitlines() if r.startswith("RMS heading"))
+    assert row.split()[-3:] == ["2.50", "/", "3.85"]
 
 
 def test_gate_pairs_the_flights_neither_gain_set_lost():

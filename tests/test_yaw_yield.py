@@ -119,4 +119,5 @@ def test_an_airframe_without_rotor_limits_flies_the_paper_law():
                                   np.asarray(base.U).T)) > params.thrust_max
     on = simulate(cfg, params, gains._replace(yaw_yield=1.0, dob_sat=np.ones(4)), key)
     for name in ("X", "U", "dhat"):
-        np.testing.assert_array_equal(np.asarray(getattr(on, name)), np.asarray(getattr(base, name)))
+        np.testing.assert_array_equal(np.asarray(getattr(on, name)),
+                                      np.asarray(getattr(base, name)))

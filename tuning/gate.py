@@ -16,7 +16,8 @@ After tuning, the paper's and the tuned gains fly the same fresh validation flig
   same flights);
 - bound conditions (49, 65, 80): hold on every healthy flight, where they apply
   (`tuning.cost.bounds_apply`: not with sensor noise; reported either way).
-Tracking (late RMS p50/p95/p99) is reported beside them, not gated: the gate is about safety.
+Tracking (late RMS p50/p95/p99) and the heading (RMS heading error p50/p95) are reported beside
+them, not gated: the gate is about safety.
 """
 
 from __future__ import annotations
@@ -44,12 +45,13 @@ def figures(m: dict) -> dict:
     def d(col):
         return describe(np.asarray(m[col])[ok]) or {}
 
-    rms, tilt, sat = d("rms_pos_m"), d("max_tilt_deg"), d("sat_frac")
+    rms, tilt, sat, psi = d("rms_pos_m"), d("max_tilt_deg"), d("sat_frac"), d("rms_psi_deg")
     margins = np.stack([np.asarray(m[c]) for c in MARGIN_COLS], axis=1)[ok]
     return dict(
         flights=n, diverged=k, divergence_ci95=list(wilson_interval(k, n)),
         rms_late_mm={q: 1e3 * rms[q] for q in ("mean", "p50", "p95", "p99")} if rms else None,
         tilt_deg=dict(p95=tilt["p95"], max=tilt["max"]) if tilt else None,
+        heading_deg=dict(p50=psi["p50"], p95=psi["p95"]) if psi else None,
         chatter=[d(c).get("mean") for c in CHATTER_COLS],
         sat_frac=dict(mean=sat["mean"], max=sat["max"]) if sat else None,
         margin_min=[float(x) for x in margins.min(axis=0)] if ok.any() else None,
@@ -151,6 +153,8 @@ def _cell(f: dict, row: str) -> str:
         return f"{r['p50']:.2f} / {r['p95']:.2f} / {r['p99']:.2f}"
     if row == "max tilt p95 / max [deg]":
         return f"{f['tilt_deg']['p95']:.1f} / {f['tilt_deg']['max']:.1f}"
+    if row == "RMS heading p50/p95 [deg]":
+        return f"{f['heading_deg']['p50']:.2f} / {f['heading_deg']['p95']:.2f}"
     if row == "chattering U2/U3/U4 [N m/s]":
         return " / ".join(f"{c:.3g}" for c in f["chatter"])
     if row == "min margin l2/l4/l6":
@@ -161,8 +165,8 @@ def _cell(f: dict, row: str) -> str:
 
 
 ROWS = ("diverged", "late RMS p50/p95/p99 [mm]", "max tilt p95 / max [deg]",
-        "chattering U2/U3/U4 [N m/s]", "min margin l2/l4/l6", "bounds hold [%]",
-        "saturated time mean / max")
+        "RMS heading p50/p95 [deg]", "chattering U2/U3/U4 [N m/s]", "min margin l2/l4/l6",
+        "bounds hold [%]", "saturated time mean / max")
 
 
 def table(name: str, report: dict) -> str:

@@ -5,9 +5,10 @@
 # tau = 1/L_d on x, y and z (docs/dhat_lead.md; the three values are 1/L_d1, 1/L_d2, 1/L_d5, to
 # the last digit; results/tuning_chain_x1), the actuator lead on roll and pitch only (1.25; thrust
 # and yaw 1: docs/lead.md), the H2-H4 command filters x 1.15 in natural frequency (the headline
-# before it, results/tuning_no_dob_sat) and the rotor limits in the DOB's input on the roll, pitch
-# and yaw moments (docs/dob_sat.md), flown through the validation gate, which writes
-# tuned_gains.yaml only if they pass, then the figures. Run from the repository root:
+# before that, results/tuning_no_dob_sat), the rotor limits in the DOB's input on the roll, pitch
+# and yaw moments (docs/dob_sat.md; the headline before it, results/tuning_no_yaw_yield) and the
+# yaw moment's yield at the rotor limits (docs/yaw_yield.md), flown through the validation gate,
+# which writes tuned_gains.yaml only if they pass, then the figures. Run from the repository root:
 #   bash results/tuning/run.sh [OUT]
 set -eu
 out=${1:-results/tuning}
@@ -16,7 +17,7 @@ python -m experiments.blend results/target_search_margin/best.yaml \
   results/tuning_adam/tuned_gains.yaml --t 0.25 --set Ld6=4 --set dlead1=0.2944812222851224 \
   --set dlead2=0.15807549310212918 --set dlead5=0.13139449958708027 --set lead1=1 \
   --set lead2=1.25 --set lead3=1.25 --set lead4=1 --chain 1.15 --set dob_sat2=1 \
-  --set dob_sat3=1 --set dob_sat4=1 --out "$out/blend.yaml"
+  --set dob_sat3=1 --set dob_sat4=1 --set yaw_yield=1 --out "$out/blend.yaml"
 python -m tuning.optimize --init "$out/blend.yaml" --tune-filters --scenario scenario1 \
   --scenario scenario2 --scenario scenario3 --law sat --seeds 2 --horizon 25 --steps 1 \
   --validate 512 --no-progress --out "$out/tuned_gains.yaml" > "$out/gate.txt"

@@ -23,7 +23,7 @@ provenance:
   scenario: [scenario1, scenario2, scenario3]
   spec: tuning/default_uncertainty.yaml
   vary: []
-  init: results/tuning/blend.yaml
+  init: results/tuning_no_yaw_yield/blend.yaml
   airframe: null
   seeds: 2
   seed: 0

@@ -23,7 +23,7 @@ provenance:
   command: python -m experiments.blend results/target_search_margin/best.yaml results/tuning_adam/tuned_gains.yaml
     --t 0.25 --set Ld6=4 --set dlead1=0.2944812222851224 --set dlead2=0.15807549310212918 --set dlead5=0.13139449958708027
     --set lead1=1 --set lead2=1.25 --set lead3=1.25 --set lead4=1 --chain 1.15 --set dob_sat2=1 --set
-    dob_sat3=1 --set dob_sat4=1 --out results/tuning/blend.yaml
+    dob_sat3=1 --set dob_sat4=1 --out results/tuning_no_yaw_yield/blend.yaml
   a: results/target_search_margin/best.yaml
   b: results/tuning_adam/tuned_gains.yaml
   t: 0.25
