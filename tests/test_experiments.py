@@ -492,7 +492,8 @@ def _flights(rms, tilt, chatter, sat, diverged, margin=1.0):
 
     n = len(rms)
     return ({"rms_pos_m": np.array(rms, float), "max_tilt_deg": np.array(tilt, float),
-             "sat_frac": np.array(sat, float), "diverged": np.array(diverged, bool)}
+             "sat_frac": np.array(sat, float), "diverged": np.array(diverged, bool),
+             "rms_psi_deg": np.full(n, 0.5)}
             | {c: np.array(chatter, float) for c in CHATTER_COLS}
             | {c: np.full(n, margin) for c in MARGIN_COLS})
 
