@@ -99,25 +99,19 @@ def dob_input(U, gains: Gains, params: Params, cfg: Config):
     """The wrench the DOB takes as applied (docs/dob_sat.md): U + w (sat(U) − U) per wrench
     channel, w = `gains.dob_sat`, sat(U) the wrench of the rotor thrusts limited to [0, T_max]
     of the model (`faults.saturate`, smooth with the tanh law, as the plant's limit). At w = 0,
-    the default, and on an airframe without rotor limits (`Config.actuator_limits` off: the
-    controller's model has none either), it is U, the command the motors receive: the paper's
-    DOB (eq 27)."""
-    if not cfg.actuator_limits:
-        return U
+    the default, it is U, the command the motors receive: the paper's DOB (eq 27)."""
     w = jnp.asarray(gains.dob_sat)
     return U + w * (faults.saturate(U, params, cfg) - U)
 
 
-def allocate(U, gains: Gains, params: Params, cfg: Config):
+def allocate(U, gains: Gains, params: Params):
     """The yaw moment yields first at the rotor limits (docs/yaw_yield.md): U4 moves by w of
     the way to clip(U4, −c₋, c₊), w = `gains.yaw_yield`, c± the largest yaw moment of either sign
     that the rotor thrusts of (U1, U2, U3, 0) leave room for within [0, T_max] of the model; U1–U3
     are kept. A yaw moment U4 moves rotors 2 and 4 by +U4 / 4c and rotors 1 and 3 by −U4 / 4c,
     c = kd / b (`faults.unmix`), so c₊ = 4c · min(T_max − T2, T_max − T4, T1, T3) and c₋ the
-    same with the pairs swapped, each at least 0. At w = 0, the default, and on an airframe
-    without rotor limits (`Config.actuator_limits` off), it is U: the paper's law."""
-    if not cfg.actuator_limits:
-        return U
+    same with the pairs swapped, each at least 0. At w = 0, the default, it is U: the paper's
+    law."""
     u1, u2, u3, u4 = unstack(U)
     T1, T2, T3, T4 = unstack(faults.unmix(stack([u1, u2, u3, jnp.zeros_like(u4)]), params))
     scale, top = 4 * params.kd / params.b, params.thrust_max
@@ -130,12 +124,18 @@ def allocate(U, gains: Gains, params: Params, cfg: Config):
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """Control law, actuator lead, allocation and controller dynamics. Returns (U (4,),
     CtrlState rate, d̂ (6,)). The DOB is driven by U, the command the motors receive, or with
-    `dob_sat` by the wrench it takes as applied (`dob_input`)."""
+    `dob_sat` by the wrench it takes as applied (`dob_input`).
+
+    The controller's model of the rotor limits (`allocate`, `dob_input`) is the airframe's: on
+    one without limits (`Config.actuator_limits` off) it has none, and neither acts."""
     t = model.terms(X, params)  # one evaluation for the law and the DOB's f(x, u)
     U_d, dH, dw, dhat, dq = law(X, t, cs, gains, params, cfg)
     U, du = lead(U_d, cs.u, gains.lead, params)
-    U = allocate(U, gains, params, cfg)
-    dz = observer.rate(dhat, X, dob_input(U, gains, params, cfg), gains.Ld, params, t)
+    applied = U
+    if cfg.actuator_limits:
+        U = allocate(U, gains, params)
+        applied = dob_input(U, gains, params, cfg)
+    dz = observer.rate(dhat, X, applied, gains.Ld, params, t)
     return U, CtrlState(dH, dw, dz, du, dq), dhat
 
 

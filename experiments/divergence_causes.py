@@ -105,9 +105,9 @@ def spin_table(result, spin_deg: float) -> str:
     head = "| gains | " + " | ".join(f"ρ {b}" for b in _labels(RHO_EDGES)) + " |"
     rows = []
     for label, m in result.metrics.items():
-        kept = ~np.asarray(m["diverged"], bool)
-        spun = np.asarray(m["rms_psi_deg"])[kept] > spin_deg
-        cells = [f"{k} / {n}" for k, n in binned(spun, rho[kept], RHO_EDGES)]
+        o = outcome(m, spin_deg)
+        kept = o < 2
+        cells = [f"{k} / {n}" for k, n in binned(o[kept] == 1, rho[kept], RHO_EDGES)]
         rows.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join([head, "|---" * (head.count("|") - 1) + "|", *rows])
 

@@ -7,7 +7,7 @@ import pytest
 
 from dobjax import paper_gains, scenarios, simulate
 from dobjax.controller import allocate
-from dobjax.params import Config, Params
+from dobjax.params import Params
 
 
 def _wrench(T, p: Params):
@@ -25,11 +25,10 @@ def _thrusts(U, p: Params):
 
 
 def _yielded(U, w=1.0, p=Params()):
-    return np.asarray(allocate(np.asarray(U), paper_gains()._replace(yaw_yield=w), p, LIMITED))
+    return np.asarray(allocate(np.asarray(U), paper_gains()._replace(yaw_yield=w), p))
 
 
 P = Params()
-LIMITED = Config(actuator_limits=True)  # an airframe whose rotors have limits: scenario 3's
 TM = P.thrust_max
 C = P.kd / P.b
 
@@ -79,8 +78,7 @@ def test_a_yaw_moment_with_room_has_slope_one_also_at_zero():
     (a sign(U4)·min(|U4|, c) form would give 0 there)."""
     for u4 in (0.0, 0.01, -0.01):
         U = np.array([22.0, 0.0, 0.0, u4])
-        grad = jax.grad(lambda u: allocate(u, paper_gains()._replace(yaw_yield=1.0), P,
-                                            LIMITED)[3])(U)
+        grad = jax.grad(lambda u: allocate(u, paper_gains()._replace(yaw_yield=1.0), P)[3])(U)
         np.testing.assert_allclose(np.asarray(grad), [0.0, 0.0, 0.0, 1.0], atol=1e-12)
 
 
