@@ -16,10 +16,10 @@ before timing). The figures are CPU seconds,
 best of 5 calls per round, with the rounds interleaved: the machine's speed drifts by up to 1.6×
 within a minute, so only ratios within one round mean anything.
 
-What it showed (README, Speed): a concatenation whose entries share costly terms (sin φ, 1/cos θ)
+What it showed (docs/speed.md): a concatenation whose entries share costly terms (sin φ, 1/cos θ)
 recomputes them per entry, since XLA:CPU fuses each entry's whole expression into the
 concatenation; on this small function a state of scalars pays. The whole closed loop written on
-scalars did not (a prototype, README): XLA:CPU made three times as many kernels per stage.
+scalars did not (a prototype, docs/speed.md): XLA:CPU made three times as many kernels per stage.
 """
 
 from __future__ import annotations

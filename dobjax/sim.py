@@ -237,7 +237,7 @@ def rk4(fun, t, s, dt, has_aux: bool = False, remat: bool = False):
     (two copies of `fun` in the program: the fastest forward pass); differentiated (a
     `custom_jvp`, forward and reverse mode) as the same step with all four stages in one scan:
     one copy of `fun` in every derivative program, which XLA compiles in about 0.6× the time
-    (README, Speed). The two agree to rounding. With `has_aux`, fun returns (ṡ, aux) and rk4
+    (docs/speed.md). The two agree to rounding. With `has_aux`, fun returns (ṡ, aux) and rk4
     returns (s_new, the aux of the first stage, i.e. at (t, s)).
     With `remat`, each stage is under `jax.checkpoint`: the reverse pass keeps a stage's inputs
     and recomputes `fun`'s intermediates where they are needed, instead of storing each of them

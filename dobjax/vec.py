@@ -1,7 +1,7 @@
 """Small-vector algebra for the closed loop, which is written per flight and vmapped over flights.
 
 On XLA:CPU three jax.numpy idioms cost more there than their arithmetic (benchmarks/throughput.py;
-README, Speed):
+docs/speed.md):
 - `jnp.stack` (and `jnp.array` of a list of traced values) of batched entries puts the batch axis
   after the stacked one, where every other op keeps it first. The two layouts meet in transposes
   and copies, and XLA computes some fusions twice, once per layout. `stack` concatenates

@@ -4,8 +4,8 @@
 
 Runs `python -m tuning.optimize` with the flags of `PRESETS[NAME]` (default `adam`: the run of
 results/tuning_adam, the headline until 2026-12-24 and one end of today's, results/tuning/run.sh;
-`16var` and `field-tanh` reproduce the README's earlier candidates; any extra flag is passed on
-and overrides them) and `--out DIR/tuned_gains.yaml --history DIR/history.json`,
+`16var` and `field-tanh` reproduce earlier candidates (docs/candidates.md); any extra flag is
+passed on and overrides them) and `--out DIR/tuned_gains.yaml --history DIR/history.json`,
 then draws from what it wrote:
 `cost_curve.png` (training loss, objective and each penalty per step; only where DIR holds a
 history), `gate.png` (the validation gate's figures, paper vs tuned, per scenario, `sat` law) and,

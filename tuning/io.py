@@ -128,7 +128,7 @@ DEFAULT_CACHE = "~/.cache/dobjax/jax"
 # XLA:CPU flags the command lines start JAX with. The newer fusion emitters compile this simulator
 # (hundreds of small fusions per RK4 step) more slowly and run it more slowly than the classic
 # ones: on the 2-core machine, a 2 s flight × 512 seeds ran 1.2× faster with them off, and a 10 s
-# × 64 value_and_grad compiled in 9.8 s instead of 13.8 s (benchmarks/, README "Speed").
+# × 64 value_and_grad compiled in 9.8 s instead of 13.8 s (benchmarks/, docs/speed.md).
 XLA_CPU_FLAGS = ("--xla_cpu_use_fusion_emitters=false",)
 
 

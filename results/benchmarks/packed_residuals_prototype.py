@@ -1,4 +1,4 @@
-"""Prototype, not kept (README, Speed, "Tried and not kept"): the reverse pass of one logged block
+"""Prototype, not kept (docs/speed.md, "Tried and not kept"): the reverse pass of one logged block
 with each RK4 stage's residuals stored, packed, against `jax.vjp` of the block with each stage
 under `jax.checkpoint` (recomputed in the reverse pass, as `fold` differentiates it).
 

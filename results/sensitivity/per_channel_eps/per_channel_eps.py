@@ -1,6 +1,6 @@
-"""Prototype, not kept (README, sweeps: "No single gain buys those divergences back"): one boundary
-layer ε per switching channel instead of the one ε of the law, ε2 (velocity, eq 45 and the
-compensators of eqs 46-48), ε4 (attitude rate, eq 63), ε6 (altitude and heading, eq 78).
+"""Prototype, not kept (docs/candidates.md, "No single gain buys those divergences back"): one
+boundary layer ε per switching channel instead of the one ε of the law, ε2 (velocity, eq 45 and
+the compensators of eqs 46-48), ε4 (attitude rate, eq 63), ε6 (altitude and heading, eq 78).
 
 Needs per_channel_eps.patch applied (`git apply`, then `Gains.eps` is a (3,) vector):
 
