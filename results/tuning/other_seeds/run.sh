@@ -4,7 +4,7 @@
 # table goes to seedS.txt here (the run exits 1 where a check fails; the script goes on).
 # About 2.5 min a seed on the 2-core AMD EPYC. Run from the repository root:
 # bash results/tuning/other_seeds/run.sh [GAINS] [TABLES]   (the headline before it:
-#   bash results/tuning/other_seeds/run.sh results/tuning_no_yaw_yield/tuned_gains.yaml results/tuning_no_yaw_yield/other_seeds)
+#   bash results/tuning/other_seeds/run.sh results/tuning_lead1.25/tuned_gains.yaml results/tuning_lead1.25/other_seeds)
 set -u
 gains=${1:-results/tuning/tuned_gains.yaml}
 here=${2:-results/tuning/other_seeds}
