@@ -2,7 +2,7 @@
 # The flights lost with every rotor healthy, and what around the headline before today's
 # (results/tuning_lead1.25: lead 1.25 on roll and pitch, H2-H4 x 1.15) keeps them: its actuator
 # lead on roll and pitch raised, its H2-H4 chain slowed, eq (56)'s cross weight at 0.75.
-# Variants go to a scratch folder; the tables to screen.txt and loss_times.md here. About 12 min
+# Variants go to a scratch folder; the tables to screen.txt and loss_times.md here. About 10 min
 # on the 2-core AMD EPYC. Run from the repository root:
 #   bash results/sensitivity/healthy_losses/run.sh
 set -eu
