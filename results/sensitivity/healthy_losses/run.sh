@@ -19,6 +19,13 @@ for n in lead1.25 lead1.4 lead1.45 lead1.5 lead1.6 lead1.8 chain1 chain1.05 chai
   sets="$sets $n=$v/$n.yaml"
 done
 python "$here/screen.py" $sets > "$here/screen.txt"
+# the lead raised further with eq (56)'s cross weight lowered, which takes back chattering
+for c in "1.5 0.95" "1.5 0.9" "1.6 0.85"; do
+  set -- $c; blend "lead$1_cross$2" --set lead2=$1 --set lead3=$1 --set cross=$2
+done
+python "$here/screen.py" lead1.5_cross0.95=$v/lead1.5_cross0.95.yaml \
+  lead1.5_cross0.9=$v/lead1.5_cross0.9.yaml lead1.6_cross0.85=$v/lead1.6_cross0.85.yaml \
+  > "$here/screen_cross.txt"
 python "$here/loss_times.py" results/sweep_scenario3/flights.csv \
   tuned_gains=results/tuning/tuned_gains.yaml > "$here/loss_times.md"
 python "$here/loss_times.py" results/tuning_lead1.25/sweep_scenario3/flights.csv \
