@@ -11,15 +11,15 @@ a:
 - [0.915393054485321, 1.48079514503479]
 - [34.139583587646484, 8.73835277557373]
 eps: 0.3661489486694336
-lead: [1.0, 1.4, 1.4, 1.0]
-cross: 1.003851075345692
+lead: [1.0, 1.5, 1.5, 1.0]
+cross: 0.95
 dlead: [0.2944812222851224, 0.15807549310212918, 0.0, 0.0, 0.13139449958708027, 0.0]
 dlead_w: 20.0
 dlead_clip: 0.3
 dob_sat: [0.0, 1.0, 1.0, 1.0]
 yaw_yield: 1.0
 provenance:
-  date: '2026-12-24T23:11:19+00:00'
+  date: '2026-12-25T00:15:01+00:00'
   version: 0.1.0
   scenario: [scenario1, scenario2, scenario3]
   spec: tuning/default_uncertainty.yaml
@@ -63,8 +63,8 @@ provenance:
   validation_flights: [0, 512]
   steps: 1
   best_step: 0
-  loss_start: 0.8914563059806824
-  loss_best: 0.8914563059806824
+  loss_start: 0.8698737621307373
+  loss_best: 0.8698737621307373
   monitor_flights: [1610612736, 1610612736]
   monitor_loss_start: null
   monitor_loss_best: null
@@ -92,7 +92,7 @@ provenance:
     saturation_margin: 0.0
     w_saturation: 10.0
     smoothing: {tilt_tau: 0.004, bound_rel: 0.002, sat_width: 0.5}
-  wall_s: 8.0
+  wall_s: 11.5
   validation:
     scenario1:
       sat:
@@ -111,12 +111,12 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 3.0835917972353855, p50: 2.9444812098518014, p95: 5.141678103245794, p99: 6.053744978271422}
-          tilt_deg: {p95: 10.349686861038206, max: 16.682174682617188}
-          heading_deg: {p50: 0.2985934168100357, p95: 0.5370504260063171}
-          chatter: [0.089518006236176, 0.1361047649406828, 0.012005008587948396]
-          sat_frac: {mean: 0.025024365048011532, max: 0.5301879048347473}
-          margin_min: [0.9936977624893188, 4.018245697021484, 0.22627174854278564]
+          rms_late_mm: {mean: 3.092933740049375, p50: 2.953487099148333, p95: 5.153884971514344, p99: 6.074695750139651}
+          tilt_deg: {p95: 10.371674871444702, max: 16.714780807495117}
+          heading_deg: {p50: 0.29859118163585663, p95: 0.5370525002479553}
+          chatter: [0.09039817105804104, 0.13538790343591245, 0.012028326736981398]
+          sat_frac: {mean: 0.025037641180460923, max: 0.529788076877594}
+          margin_min: [0.9932950735092163, 4.069812774658203, 0.22619593143463135]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -125,9 +125,9 @@ provenance:
             sat_frac: 0.024914253503084183
             max_tilt_deg: 16.64346694946289
           tuned:
-            chatter: [0.08951801061630249, 0.1361047625541687, 0.01200500875711441]
-            sat_frac: 0.02502436563372612
-            max_tilt_deg: 16.682174682617188
+            chatter: [0.09039817750453949, 0.13538789749145508, 0.012028327211737633]
+            sat_frac: 0.02503764070570469
+            max_tilt_deg: 16.714780807495117
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
       tanh:
         paper:
@@ -145,12 +145,12 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 3.0949409770073544, p50: 2.9488200088962913, p95: 5.189203214831649, p99: 6.075559379532931}
-          tilt_deg: {p95: 10.347077226638794, max: 16.680639266967773}
-          heading_deg: {p50: 0.30051174759864807, p95: 0.5483496129512787}
-          chatter: [0.0894386173968087, 0.13718950695329113, 0.012038812854370917]
-          sat_frac: {mean: 0.025035298454895383, max: 0.529788076877594}
-          margin_min: [0.9937304258346558, 4.078948974609375, 0.23636877536773682]
+          rms_late_mm: {mean: 3.1042727941894555, p50: 2.9597932007163763, p95: 5.19976255018264, p99: 6.096906280145047}
+          tilt_deg: {p95: 10.368968963623045, max: 16.71312141418457}
+          heading_deg: {p50: 0.30050866305828094, p95: 0.5483409643173217}
+          chatter: [0.09031137388228672, 0.13625674769718898, 0.012062058763149253]
+          sat_frac: {mean: 0.025027488942214404, max: 0.5293882489204407}
+          margin_min: [0.9933177828788757, 4.138086318969727, 0.2359621524810791]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -159,9 +159,9 @@ provenance:
             sat_frac: 0.02486349269747734
             max_tilt_deg: 16.64289665222168
           tuned:
-            chatter: [0.08943861722946167, 0.13718950748443604, 0.012038812041282654]
-            sat_frac: 0.025035297498106956
-            max_tilt_deg: 16.680639266967773
+            chatter: [0.09031137079000473, 0.13625675439834595, 0.01206205878406763]
+            sat_frac: 0.02502749115228653
+            max_tilt_deg: 16.71312141418457
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
     scenario2:
       sat:
@@ -180,12 +180,12 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 392.96384900808334, p50: 392.91156828403473, p95: 393.5155615210533, p99: 393.6204454302788}
-          tilt_deg: {p95: 5.4211430311203, max: 5.510116100311279}
-          heading_deg: {p50: 6.662797212600708, p95: 6.663964653015137}
-          chatter: [0.028405389140971238, 0.03034235111408634, 0.003900553470430168]
+          rms_late_mm: {mean: 392.9633113439195, p50: 392.91104674339294, p95: 393.5149744153023, p99: 393.6198291182518}
+          tilt_deg: {p95: 5.451335859298706, max: 5.545029640197754}
+          heading_deg: {p50: 6.6627888679504395, p95: 6.663959336280823}
+          chatter: [0.029460468736942858, 0.031334616665844806, 0.0039095682486731675]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [1.29507577419281, 22.75462532043457, 1.8176594972610474]
+          margin_min: [1.2942564487457275, 22.916831970214844, 1.8163126707077026]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -194,9 +194,9 @@ provenance:
             sat_frac: 0.0
             max_tilt_deg: 6.021259784698486
           tuned:
-            chatter: [0.028405390679836273, 0.030342351645231247, 0.0039005533326417208]
+            chatter: [0.029460469260811806, 0.031334616243839264, 0.003909568302333355]
             sat_frac: 0.0
-            max_tilt_deg: 5.510116100311279
+            max_tilt_deg: 5.545029640197754
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
       tanh:
         paper:
@@ -214,12 +214,12 @@ provenance:
           flights: 512
           diverged: 0
           divergence_ci95: [0.0, 0.007446975722882739]
-          rms_late_mm: {mean: 392.9654636303894, p50: 392.9131329059601, p95: 393.5192346572876, p99: 393.62601339817047}
-          tilt_deg: {p95: 5.41740620136261, max: 5.505283355712891}
-          heading_deg: {p50: 6.662796258926392, p95: 6.663967251777649}
-          chatter: [0.02827923979202751, 0.03020084308445803, 0.003899372505657084]
+          rms_late_mm: {mean: 392.9649228230119, p50: 392.9126411676407, p95: 393.5186102986336, p99: 393.6255067586899}
+          tilt_deg: {p95: 5.447278428077698, max: 5.540029048919678}
+          heading_deg: {p50: 6.6627888679504395, p95: 6.663961458206177}
+          chatter: [0.02931975675164722, 0.031180257567029912, 0.003908226680778171]
           sat_frac: {mean: 0.0, max: 0.0}
-          margin_min: [1.2951462268829346, 22.745973587036133, 1.817031979560852]
+          margin_min: [1.2943300008773804, 22.915756225585938, 1.8157886266708374]
           bounds_hold: 1.0
         paired:
           flights: 512
@@ -228,9 +228,9 @@ provenance:
             sat_frac: 0.0
             max_tilt_deg: 6.009801864624023
           tuned:
-            chatter: [0.028279239311814308, 0.030200842767953873, 0.003899372648447752]
+            chatter: [0.029319755733013153, 0.031180255115032196, 0.003908226266503334]
             sat_frac: 0.0
-            max_tilt_deg: 5.505283355712891
+            max_tilt_deg: 5.540029048919678
           tilted: {limit_deg: 25.0, paper: 0, tuned: 0, only_paper: 0, only_tuned: 0}
     scenario3:
       sat:
@@ -247,15 +247,15 @@ provenance:
           bounds_hold: 0.07407407407407407
         tuned:
           flights: 512
-          diverged: 58
-          divergence_ci95: [0.08865964270012361, 0.14366262758554352]
-          rms_late_mm: {mean: 10.513634188613539, p50: 8.662705775350332, p95: 13.925025379285213, p99: 46.753078773617354}
-          tilt_deg: {p95: 13.523368024826045, max: 56.08124542236328}
-          heading_deg: {p50: 0.45817944407463074, p95: 58.00665397644041}
-          chatter: [22.998689017106784, 24.238658087894255, 1.8070490488922017]
-          sat_frac: {mean: 0.056960475468999884, max: 0.5577768683433533}
-          margin_min: [-25.786956787109375, -2137.5791015625, -7.572742462158203]
-          bounds_hold: 0.01762114537444934
+          diverged: 45
+          divergence_ci95: [0.06633416349299745, 0.11558502352859731]
+          rms_late_mm: {mean: 11.28137029500028, p50: 8.793836459517479, p95: 14.223027508705854, p99: 56.55380584299541}
+          tilt_deg: {p95: 14.365765285491943, max: 72.31620788574219}
+          heading_deg: {p50: 0.4649181365966797, p95: 66.85214538574218}
+          chatter: [26.999610420978556, 26.715739740294104, 1.8423088527338407]
+          sat_frac: {mean: 0.06029365528215369, max: 0.5493802428245544}
+          margin_min: [-187.88523864746094, -409555.65625, -23.955963134765625]
+          bounds_hold: 0.021413276231263382
         paired:
           flights: 378
           paper:
@@ -263,9 +263,9 @@ provenance:
             sat_frac: 0.018183201551437378
             max_tilt_deg: 31.90269660949707
           tuned:
-            chatter: [22.58683204650879, 23.875350952148438, 1.5410065650939941]
-            sat_frac: 0.03266100957989693
-            max_tilt_deg: 56.08124542236328
+            chatter: [23.108388900756836, 24.44249153137207, 1.5395934581756592]
+            sat_frac: 0.031559862196445465
+            max_tilt_deg: 59.30934143066406
           tilted: {limit_deg: 25.0, paper: 1, tuned: 1, only_paper: 1, only_tuned: 1}
       tanh:
         paper:
@@ -281,15 +281,15 @@ provenance:
           bounds_hold: 0.0967741935483871
         tuned:
           flights: 512
-          diverged: 74
-          divergence_ci95: [0.11671916196909964, 0.17763767233388728]
-          rms_late_mm: {mean: 10.814039700571023, p50: 8.714512921869755, p95: 13.555774698033927, p99: 53.63562695682048}
-          tilt_deg: {p95: 13.696596860885611, max: 76.10359954833984}
-          heading_deg: {p50: 0.42681674659252167, p95: 64.40203819274899}
-          chatter: [23.774701641030507, 25.230524396243162, 1.8014383653527526]
-          sat_frac: {mean: 0.052359877660292195, max: 0.5653738379478455}
-          margin_min: [-240.9757537841797, -517694.625, -15.795146942138672]
-          bounds_hold: 0.02511415525114155
+          diverged: 56
+          divergence_ci95: [0.08519361224096211, 0.13937433754254003]
+          rms_late_mm: {mean: 10.898684045777804, p50: 8.815550245344639, p95: 13.833307661116123, p99: 42.99445692449806}
+          tilt_deg: {p95: 13.370762825012207, max: 76.47832489013672}
+          heading_deg: {p50: 0.4314756989479065, p95: 66.45152282714844}
+          chatter: [22.828087057983666, 24.152943502392684, 1.817542791758713]
+          sat_frac: {mean: 0.05276661231223363, max: 0.5657736659049988}
+          margin_min: [-88.65436553955078, -48961.90625, -14.490936279296875]
+          bounds_hold: 0.02412280701754386
         paired:
           flights: 341
           paper:
@@ -297,24 +297,24 @@ provenance:
             sat_frac: 0.015896279364824295
             max_tilt_deg: 29.088603973388672
           tuned:
-            chatter: [21.46152114868164, 22.52606964111328, 1.4723289012908936]
-            sat_frac: 0.024908510968089104
-            max_tilt_deg: 17.74399185180664
+            chatter: [22.073823928833008, 23.18916130065918, 1.472536325454712]
+            sat_frac: 0.024494599550962448
+            max_tilt_deg: 17.55167007446289
           tilted: {limit_deg: 25.0, paper: 1, tuned: 0, only_paper: 1, only_tuned: 0}
   gate:
     'scenario1: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
     'scenario1: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
-        only paper 0: sign test p = 1, fails at <= 0.05); largest 16.68 vs 16.64 deg'}
-    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.39x, 1.00x, 1.19x the paper''s, limit 2x'}
+        only paper 0: sign test p = 1, fails at <= 0.05); largest 16.71 vs 16.64 deg'}
+    'scenario1: chattering': {passed: true, detail: 'U2..U4 1.40x, 0.99x, 1.19x the paper''s, limit 2x'}
     'scenario1: bounds': {passed: true, detail: hold on 100.00 % of flights}
     'scenario2: divergence': {passed: true, detail: tuned 0 vs paper 0 of 512}
     'scenario2: tilt': {passed: true, detail: '0 flights past 25 deg vs the paper''s 0 (only tuned 0,
-        only paper 0: sign test p = 1, fails at <= 0.05); largest 5.51 vs 6.02 deg'}
-    'scenario2: chattering': {passed: true, detail: 'U2..U4 0.85x, 0.87x, 1.36x the paper''s, limit 2x'}
+        only paper 0: sign test p = 1, fails at <= 0.05); largest 5.55 vs 6.02 deg'}
+    'scenario2: chattering': {passed: true, detail: 'U2..U4 0.88x, 0.89x, 1.36x the paper''s, limit 2x'}
     'scenario2: bounds': {passed: true, detail: hold on 100.00 % of flights}
-    'scenario3: divergence': {passed: true, detail: tuned 58 vs paper 134 of 512}
+    'scenario3: divergence': {passed: true, detail: tuned 45 vs paper 134 of 512}
     'scenario3: tilt': {passed: true, detail: '1 flights past 25 deg vs the paper''s 1 (only tuned 1,
-        only paper 1: sign test p = 0.75, fails at <= 0.05); largest 56.08 vs 31.90 deg'}
-    'scenario3: chattering': {passed: true, detail: 'U2..U4 1.78x, 1.87x, 1.16x the paper''s, limit 2x'}
-    'scenario3: saturation': {passed: true, detail: mean 0.0327 vs paper 0.0182 + 0.02}
+        only paper 1: sign test p = 0.75, fails at <= 0.05); largest 59.31 vs 31.90 deg'}
+    'scenario3: chattering': {passed: true, detail: 'U2..U4 1.82x, 1.92x, 1.16x the paper''s, limit 2x'}
+    'scenario3: saturation': {passed: true, detail: mean 0.0316 vs paper 0.0182 + 0.02}
   gate_passed: true

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The flights lost with every rotor healthy, and what around the headline before today's
+# The flights lost with every rotor healthy, and what around the headline with the lead at 1.25
 # (results/tuning_lead1.25: lead 1.25 on roll and pitch, H2-H4 x 1.15) keeps them: its actuator
 # lead on roll and pitch raised, its H2-H4 chain slowed, eq (56)'s cross weight at 0.75.
 # Variants go to a scratch folder; the tables to screen.txt and loss_times.md here. About 10 min
@@ -28,6 +28,8 @@ python "$here/screen.py" lead1.5_cross0.95=$v/lead1.5_cross0.95.yaml \
   > "$here/screen_cross.txt"
 python "$here/loss_times.py" results/sweep_scenario3/flights.csv \
   tuned_gains=results/tuning/tuned_gains.yaml > "$here/loss_times.md"
-python "$here/loss_times.py" results/tuning_lead1.25/sweep_scenario3/flights.csv \
-  tuned_gains=results/tuning_lead1.25/tuned_gains.yaml | tail -n 3 \
-  | sed 's/^| tuned_gains |/| tuned_gains before it (lead 1.25) |/' >> "$here/loss_times.md"
+for h in lead1.4 lead1.25; do
+  python "$here/loss_times.py" "results/tuning_$h/sweep_scenario3/flights.csv" \
+    "tuned_gains=results/tuning_$h/tuned_gains.yaml" | tail -n 3 \
+    | sed "s/^| tuned_gains |/| tuned_gains of results\/tuning_$h |/" >> "$here/loss_times.md"
+done
