@@ -76,12 +76,14 @@ def chain(g: Gains, factors) -> dict:
 
 
 def fly(name: str, gains_sets: dict, seeds: int, horizon: float, seed: int = 0,
-        **overrides) -> dict:
+        vary=(), **overrides) -> dict:
     """{variant: per-flight metrics} of `seeds` sweep flights of scenario `name` (sat law), of
-    the seed scheme's base seed `seed` (the sweep's: 0); `overrides` go to the scenario (e.g.
+    the seed scheme's base seed `seed` (the sweep's: 0); `vary` changes the default spec as the
+    sweep's `--vary` does (e.g. ["lam=uniform:1,1"]), `overrides` go to the scenario (e.g.
     control_delay=0)."""
     cfg, nominal, paper = scenarios.get(name, horizon=horizon, disc="sat", **overrides)
-    spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
+    entries = uncertainty.apply_overrides(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), vary)
+    spec, _ = uncertainty.active(entries, cfg)
     sets = {k: (paper if v is None else v) for k, v in gains_sets.items()}
     return montecarlo.run(cfg, nominal, sets, spec, seeds, seed=seed,
                           settle=training.late_window(cfg, SETTLE)).metrics

@@ -484,6 +484,27 @@ def test_sensitivity_fly_hands_its_overrides_to_the_scenario(monkeypatch):
         sensitivity.fly("scenario3", {"paper": None}, 1, 0.1, delay=0)
 
 
+def test_sensitivity_fly_hands_vary_to_the_spec(monkeypatch):
+    """`fly(..., vary=["lam=uniform:1,1"])` changes the default spec as the sweep's --vary does:
+    the spec handed to the driver draws λ in [1, 1]; without it, the default's [0.5, 0.8]."""
+    import jax
+
+    from dobjax.params import Params
+    from experiments import sensitivity
+    from tuning import uncertainty
+
+    specs = []
+    monkeypatch.setattr(sensitivity.montecarlo, "run",
+                        lambda cfg, nominal, sets, spec, *a, **k: specs.append(spec)
+                        or SimpleNamespace(metrics={}))
+    sensitivity.fly("scenario3", {"paper": None}, 1, 0.1, vary=["lam=uniform:1,1"])
+    sensitivity.fly("scenario3", {"paper": None}, 1, 0.1)
+    (with_vary, default) = (uncertainty.sample(sp, jax.random.key(0), Params())["lam"]
+                            for sp in specs)
+    assert float(with_vary) == 1.0
+    assert 0.5 <= float(default) <= 0.8
+
+
 # --- frontier: the gate's checks and issue 9's targets on hand-made flights ------------------------
 
 

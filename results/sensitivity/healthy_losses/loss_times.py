@@ -10,7 +10,6 @@ failed rotor's hover authority ρ = λ T_max / (m g / 4), how many were lost bef
 between 10 s and the failure onset, within 3 s of it, and later.
 """
 
-import csv
 import sys
 
 import jax
@@ -18,9 +17,11 @@ import jax.numpy as jnp
 import numpy as np
 
 from dobjax import scenarios, simulate
+from experiments.divergence_causes import authority
 from tuning import uncertainty
 from tuning.gains_io import resolve_gains
 from tuning.montecarlo import flight_inputs
+from tuning.sweep_io import read_flights
 
 WHEN = ("before 10 s", "10 s to the failure", "its first 3 s", "later")
 BANDS = ("ρ < 1", "1 ≤ ρ < 1.2", "ρ ≥ 1.2")
@@ -44,18 +45,17 @@ def loss_times(cfg, nominal, spec, gains, flights, width=128):
 def main(argv):
     cfg, nominal, paper = scenarios.get("scenario3", horizon=50.0, disc="sat")
     spec, _ = uncertainty.active(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), cfg)
-    rows = list(csv.DictReader(open(argv[0])))
+    result = read_flights(argv[0])
+    rho, tf = authority(result.draws), result.draws["t_fail"]
     files = dict(a.split("=", 1) for a in argv[1:])
     print("| gains | ρ | " + " | ".join(WHEN) + " | lost |\n|---|---|---|---|---|---|---|")
-    for label in dict.fromkeys(r["gains"] for r in rows):
-        lost = [r for r in rows if r["gains"] == label and r["diverged"] == "true"]
+    for label, m in result.metrics.items():
+        lost = np.flatnonzero(m["diverged"])  # flight i is row i of a full sweep
         gains = resolve_gains(files.get(label, "paper"), paper)
-        t = loss_times(cfg, nominal, spec, gains, [int(r["flight"]) for r in lost])
-        rho = np.array([float(r["lam"]) * float(r["thrust_max"]) / (float(r["m"]) * 9.81 / 4)
-                        for r in lost])
-        tf = np.array([float(r["t_fail"]) for r in lost])
-        when = np.select([t < 10, t < tf, t < tf + 3], [0, 1, 2], 3)
-        band = np.select([rho < 1, rho < 1.2], [0, 1], 2)
+        t = loss_times(cfg, nominal, spec, gains, lost)
+        rho_l, tf_l = rho[lost], tf[lost]
+        when = np.select([t < 10, t < tf_l, t < tf_l + 3], [0, 1, 2], 3)
+        band = np.select([rho_l < 1, rho_l < 1.2], [0, 1], 2)
         for b, name in enumerate(BANDS):
             counts = [int(((band == b) & (when == w)).sum()) for w in range(4)]
             print(f"| {label} | {name} | " + " | ".join(map(str, counts)) + f" | {sum(counts)} |")

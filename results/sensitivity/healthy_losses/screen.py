@@ -17,17 +17,8 @@ import time
 
 import numpy as np
 
-from dobjax import scenarios
-from tuning import montecarlo, training, uncertainty
+from experiments.sensitivity import fly
 from tuning.gains_io import load_gains
-
-
-def fly(scenario, vary, n, horizon, sets):
-    cfg, nominal, paper = scenarios.get(scenario, horizon=horizon, disc="sat")
-    entries = uncertainty.apply_overrides(uncertainty.load_spec(uncertainty.DEFAULT_SPEC), vary)
-    spec, _ = uncertainty.active(entries, cfg)
-    return montecarlo.run(cfg, nominal, {"paper": paper, **sets}, spec, n, seed=0,
-                          settle=training.late_window(cfg, 10.0)).metrics
 
 
 def report(tag, metrics):
@@ -52,14 +43,15 @@ def report(tag, metrics):
 def main(argv):
     s1 = int(argv[argv.index("--s1") + 1]) if "--s1" in argv else 0
     pairs = [a for a in argv if "=" in a]
-    sets = {name: load_gains(path) for name, path in (a.split("=", 1) for a in pairs)}
+    sets = {"paper": None} | {name: load_gains(path)
+                              for name, path in (a.split("=", 1) for a in pairs)}
     t0 = time.time()
-    report("s3h", fly("scenario3", ["lam=uniform:1,1"], 512, 25.0, sets))
-    report("s3f", fly("scenario3", ["t_fail=uniform:10,20.5"], 512, 25.0, sets))
+    report("s3h", fly("scenario3", sets, 512, 25.0, vary=["lam=uniform:1,1"]))
+    report("s3f", fly("scenario3", sets, 512, 25.0, vary=["t_fail=uniform:10,20.5"]))
     if "--s2" in argv:
-        report("s2 ", fly("scenario2", [], 512, 25.0, sets))
+        report("s2 ", fly("scenario2", sets, 512, 25.0))
     if s1:
-        report("s1 ", fly("scenario1", [], s1, 50.0, sets))
+        report("s1 ", fly("scenario1", sets, s1, 50.0))
     print(f"{time.time() - t0:.0f} s", file=sys.stderr)
 
 
