@@ -1,4 +1,4 @@
-"""Gain sets on scenario-3 flights with all four rotors healthy, and on the gate's scenario-3 flights.
+"""Gain sets on scenario-3 flights with every rotor healthy, and on the gate's scenario-3 flights.
 
     python results/sensitivity/healthy_losses/screen.py NAME=GAINS.yaml ... [--s2] [--s1 N]
 
