@@ -113,18 +113,33 @@ def validation_flight(prov: dict, name: str, index: int = 0, seed: int | None = 
     return cfg, nominal, jax.tree.map(lambda a: a[0], plants), keys[0]
 
 
-def fly_both(cfg, nominal, plant, key, paper, tuned) -> dict:
-    """{"paper", "tuned": trajectory (NumPy)} of one flight, the controller on the nominal model."""
+def fly(cfg, nominal, plant, key, gains: dict) -> dict:
+    """{label: trajectory (NumPy)} of one flight per gain set of `gains` ({label: Gains}), the
+    controller on the nominal model."""
     return {who: jax.tree.map(np.asarray, simulate(cfg, plant, g, key, model_params=nominal))
-            for who, g in (("paper", paper), ("tuned", tuned))}
+            for who, g in gains.items()}
+
+
+def fly_both(cfg, nominal, plant, key, paper, tuned) -> dict:
+    """{"paper", "tuned": trajectory (NumPy)} of one flight."""
+    return fly(cfg, nominal, plant, key, {"paper": paper, "tuned": tuned})
+
+
+COLORS = ("tab:gray", "tab:blue", "tab:orange", "tab:green")  # the first gain set: the paper's
+
+
+def _legend(who: str) -> str:
+    """"paper" → "paper gains", "tuned_gains" → "tuned gains"."""
+    name = who.replace("_", " ")
+    return name if name.endswith("gains") else f"{name} gains"
 
 
 def draw_flight(trajs: dict, nominal, title: str, out: Path, stem: str):
-    """Position errors, attitude and controls of both gain sets: out/STEM_{position, …}.png."""
-    curves = [pl.Curve(pl.Line(who, label, {"color": color}), trajs[who],
+    """Position errors, attitude and controls of each gain set of `trajs` ({label: trajectory},
+    at most four): out/STEM_{position, …}.png."""
+    curves = [pl.Curve(pl.Line(who, _legend(who), {"color": color}), traj,
                        np.asarray(nominal.x1d), np.asarray(nominal.x5d))
-              for who, label, color in (("paper", "paper gains", "tab:gray"),
-                                        ("tuned", "tuned gains", "tab:blue"))]
+              for (who, traj), color in zip(trajs.items(), COLORS)]
     for kind, what in ((pl.POSITION_ERRORS, "position"), (pl.ATTITUDE, "attitude"),
                        (pl.CONTROLS, "controls")):
         pl.save(pl.figure(kind, curves, f"{title}: {what}"), out / f"{stem}_{what}.png")

@@ -79,6 +79,8 @@ CASES = [
     ("experiments.sensitivity", "--lead 0", "--lead must be positive"),
     ("experiments.tilt_check", "--flights missing.csv", "missing.csv"),
     ("experiments.replay", "missing.yaml --scenario scenario1 --flight 0", "missing.yaml"),
+    ("experiments.replay", "--sweep missing --flight 0", "--sweep missing: no sweep.json"),
+    ("experiments.replay", "--flight 0", "give either a gains file or --sweep DIR"),
     ("experiments.tilt_check", "--subset 0", "--subset and --draws must be at least 1"),
     ("experiments.scenario1", "--horizon 0 --out out", "--horizon"),
     ("experiments.scenario1", "--horizon nan --out out", "--horizon"),

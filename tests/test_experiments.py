@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 import subprocess
@@ -327,6 +328,35 @@ def test_replay_flies_the_gates_validation_flight_again(tmp_path, capsys):
                                                 for h in (1, 2) for w in ("paper", "tuned")]
     assert sorted(p.name for p in (tmp_path / "fig").iterdir()) == [
         f"scenario1_flight1_{w}.png" for w in ("attitude", "controls", "position")]
+
+
+def test_replay_flies_a_sweeps_flight_again_with_the_gains_it_recorded(tmp_path, capsys):
+    """Flight 2 of a three-flight sweep of scenario 1 (1 s, base seed 3, the paper's gains
+    against k × 1.5), drawn again from the sweep's record alone: each gain set's largest tilt is
+    the sweep's own figure of that flight (flights.csv, `montecarlo.run` vmapped and sharded
+    against one `simulate` here), and a flight the sweep did not fly is refused."""
+    from experiments import replay, tune_robust
+    from tuning import sweep
+
+    g = paper_gains()
+    save_gains(tmp_path / "k.yaml", g._replace(k=1.5 * np.asarray(g.k)))
+    out = tmp_path / "sweep"
+    assert sweep.main(["--gains", "paper", "--compare", str(tmp_path / "k.yaml"), "--scenario",
+                       "scenario1", "--seeds", "3", "--seed", "3", "--horizon", "1", "--settle",
+                       "0.5", "--no-figures", "--quiet", "--out", str(out)]) == 0
+    rows = [r for r in csv.DictReader((out / "flights.csv").open()) if r["flight"] == "2"]
+    want = {r["gains"]: float(r["max_tilt_deg"]) for r in rows}
+    assert sorted(want) == ["k", "paper"] and want["k"] != pytest.approx(want["paper"], rel=1e-3)
+    cfg, nominal, plant, key, gains = replay.sweep_flight(out, 2)
+    assert cfg.horizon == 1.0 and float(plant.m) != float(nominal.m)  # the sweep's draw
+    for who, traj in tune_robust.fly(cfg, nominal, plant, key, gains).items():
+        assert replay.summary(traj)["max_tilt_deg"] == pytest.approx(want[who], rel=1e-9), who
+    assert replay.main(["--sweep", str(out), "--flight", "2", "--horizon", "1.5"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [x.split(":")[0] for x in lines] == [f"scenario1 flight 2 (1.5 s), {w}"
+                                                for w in ("paper", "k")]
+    with pytest.raises(ValueError, match="the sweep flew flights 0 to 2"):
+        replay.sweep_flight(out, 3)
 
 
 def test_divergence_causes_authority_is_the_failed_rotors_share_of_the_hover_thrust():
