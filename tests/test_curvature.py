@@ -203,6 +203,11 @@ def flight():
     return args, cc, cfgs, problems, base
 
 
+def _both(obj):
+    """The residuals and the loss in one program: XLA compiles the flights once for both."""
+    return lambda *a: (obj.residuals(*a), obj.loss(*a))
+
+
 def test_residuals_square_to_the_loss_with_every_penalty_and_a_diverged_flight():
     """‖r‖² = cost.loss where every penalty is active (bounds in scenario 1; tilt, chattering and
     motor saturation in scenario 3, whose limits the tight flags below make bind) and some but
@@ -216,8 +221,7 @@ def test_residuals_square_to_the_loss_with_every_penalty_and_a_diverged_flight()
     obj = curvature.Objective(tuple(cfgs), cc, optimize.to_gains)
     theta = optimize.to_theta(base, False)
     theta = dict(theta, k=theta["k"] + 1.2)
-    r, n_div = jax.jit(obj.residuals)(theta, problems, base)
-    val, aux = jax.jit(obj.loss)(theta, problems, base)
+    (r, n_div), (val, aux) = jax.jit(_both(obj))(theta, problems, base)
     assert 0 < int(n_div) < 6 and int(n_div) == int(aux["n_diverged"])
     for k in ("pen_bound", "pen_tilt", "pen_chatter", "pen_saturation"):
         assert float(aux[k]) > 0, k
@@ -232,9 +236,9 @@ def test_residuals_square_to_the_tuning_loss(flight):
     obj = curvature.Objective(cfgs, cc, optimize.to_gains)
     theta = optimize.to_theta(base, False)
     theta = dict(theta, k=theta["k"] + 0.1 * jnp.arange(6.0))  # off the paper's point
-    res = jax.jit(obj.residuals)
-    r, _ = res(theta, problems, base)
-    val, aux = jax.jit(obj.loss)(theta, problems, base)
+    both = jax.jit(_both(obj))
+    (r, _), (val, aux) = both(theta, problems, base)
+    res = lambda *a: both(*a)[0]  # noqa: E731
     assert float(aux["pen_tilt"]) > 0
     assert float(r @ r) == pytest.approx(float(val), rel=1e-10)
     r, J, _ = curvature.jacobian_jit(obj, theta, problems, base)
