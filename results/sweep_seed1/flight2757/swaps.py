@@ -27,6 +27,10 @@ variants = {"paper": paper, "headline": head,
             "headline, no lead on d-hat in z": head._replace(dlead=on_z(head.dlead, 0.0)),
             **{f"headline, {f}x its lead on d-hat in z": head._replace(
                 dlead=on_z(head.dlead, f * head.dlead[Z])) for f in (0.25, 0.5)},
+            **{f"headline, no lead on d-hat in z, L_d in z {v:g}/s": head._replace(
+                dlead=on_z(head.dlead, 0.0), Ld=on_z(head.Ld, v)) for v in (10.0, 15.0)},
+            "headline, no lead on d-hat in z, k5 = 3 (z and yaw)": head._replace(
+                dlead=on_z(head.dlead, 0.0), k=on_z(head.k, 3.0)),
             "headline, the paper's L_d in z": head._replace(Ld=on_z(head.Ld, paper.Ld[Z])),
             "headline, no actuator lead (lead = 1)": head._replace(lead=np.ones_like(head.lead)),
             "headline, eq (56)'s cross weight 1": head._replace(cross=1.0),

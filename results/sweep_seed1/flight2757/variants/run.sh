@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Two changes to the headline that keep flight 2757's bound conditions (../swaps.txt), flown on the
+# Changes to the headline that keep flight 2757's bound conditions (../swaps.txt), flown on the
 # README's first 512 sweep flights of scenarios 1 and 3 beside the paper's gains: what they cost;
 # then no_dlead_z on the README's two full 4096-flight sets of scenario 1 (base seeds 0 and 1).
 #   dob_back:   the paper's DOB (L_d = 4/s, no lead on d-hat), every other gain the headline's;
-#   no_dlead_z: the headline without the lead on d-hat in z.
+#   no_dlead_z: the headline without the lead on d-hat in z;
+#   no_dlead_z_k5: no_dlead_z with a stiffer z and heading loop (k5 = 3), scenario 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/../../../.."
 D=results/sweep_seed1/flight2757/variants
@@ -18,8 +19,10 @@ z = np.arange(6) == 4  # the z channel of dlead (x, y, roll, pitch, z, yaw)
 src = {"from": "results/tuning/tuned_gains.yaml"}
 save_gains(f"{D}/dob_back/gains.yaml", head._replace(Ld=paper.Ld, dlead=np.zeros(6)),
            src | {"changed": "Ld = paper's, dlead = 0"})
-save_gains(f"{D}/no_dlead_z/gains.yaml", head._replace(dlead=np.where(z, 0.0, head.dlead)),
-           src | {"changed": "dlead in z = 0"})
+no_dlead_z = head._replace(dlead=np.where(z, 0.0, head.dlead))
+save_gains(f"{D}/no_dlead_z/gains.yaml", no_dlead_z, src | {"changed": "dlead in z = 0"})
+save_gains(f"{D}/no_dlead_z_k5/gains.yaml", no_dlead_z._replace(k=np.where(z, 3.0, head.k)),
+           src | {"changed": "dlead in z = 0, k5 = 3"})
 PY
 for v in dob_back no_dlead_z; do
   for s in scenario1 scenario3; do
@@ -27,6 +30,8 @@ for v in dob_back no_dlead_z; do
         --horizon 50 --no-figures --quiet --out $D/$v/sweep_$s
   done
 done
+python -m tuning.sweep --gains paper --compare $D/no_dlead_z_k5/gains.yaml --scenario scenario1 \
+    --seeds 512 --horizon 50 --no-figures --quiet --out $D/no_dlead_z_k5/sweep_scenario1
 for seed in 0 1; do
   python -m tuning.sweep --gains paper --compare $D/no_dlead_z/gains.yaml --scenario scenario1 \
       --seeds 4096 --seed $seed --horizon 50 --devices 2 --no-figures --quiet \
