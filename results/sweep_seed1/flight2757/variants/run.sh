@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Changes to the headline that keep flight 2757's bound conditions (../swaps.txt), flown on the
 # README's first 512 sweep flights of scenarios 1 and 3 beside the paper's gains: what they cost;
-# then no_dlead_z on the README's two full 4096-flight sets of scenario 1 (base seeds 0 and 1).
+# then no_dlead_z and no_dlead_z_k5 on the README's two full 4096-flight sets of scenario 1 (base
+# seeds 0 and 1).
 #   dob_back:   the paper's DOB (L_d = 4/s, no lead on d-hat), every other gain the headline's;
 #   no_dlead_z: the headline without the lead on d-hat in z;
 #   no_dlead_z_k5: no_dlead_z with a stiffer z and heading loop (k5 = 3), scenario 1 only.
@@ -32,8 +33,10 @@ for v in dob_back no_dlead_z; do
 done
 python -m tuning.sweep --gains paper --compare $D/no_dlead_z_k5/gains.yaml --scenario scenario1 \
     --seeds 512 --horizon 50 --no-figures --quiet --out $D/no_dlead_z_k5/sweep_scenario1
-for seed in 0 1; do
-  python -m tuning.sweep --gains paper --compare $D/no_dlead_z/gains.yaml --scenario scenario1 \
-      --seeds 4096 --seed $seed --horizon 50 --devices 2 --no-figures --quiet \
-      --out $D/no_dlead_z/sweep_scenario1_4096_seed$seed
+for v in no_dlead_z no_dlead_z_k5; do
+  for seed in 0 1; do
+    python -m tuning.sweep --gains paper --compare $D/$v/gains.yaml --scenario scenario1 \
+        --seeds 4096 --seed $seed --horizon 50 --devices 2 --no-figures --quiet \
+        --out $D/$v/sweep_scenario1_4096_seed$seed
+  done
 done
