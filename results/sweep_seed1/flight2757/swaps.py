@@ -1,7 +1,8 @@
 """Flight 2757 of results/sweep_seed1 (50 s) with the headline's gains, one group of them at a time
 put back to the paper's (or an option off): where does the headline's ring at 49.8 s come from?
 Prints, and writes to swaps.txt beside this file, each set's largest tilt and its bound-condition
-margins l_j − max ‖h_j e_j‖ of eqs (49, 65, 80) (negative: the condition fails)."""
+margins l_j − max ‖h_j e_j‖ of eqs (49, 65, 80) (negative: the condition fails); then whether each
+set keeps the flight to 60 s."""
 
 from pathlib import Path
 
@@ -31,6 +32,8 @@ variants = {"paper": paper, "headline": head,
                 dlead=on_z(head.dlead, 0.0), Ld=on_z(head.Ld, v)) for v in (10.0, 15.0)},
             "headline, no lead on d-hat in z, k5 = 3 (z and yaw)": head._replace(
                 dlead=on_z(head.dlead, 0.0), k=on_z(head.k, 3.0)),
+            "headline, no lead on d-hat in z, k5 = 3, k6 = 5 (z and yaw rates)": head._replace(
+                dlead=on_z(head.dlead, 0.0), k=np.where(np.arange(6) == 5, 5.0, on_z(head.k, 3.0))),
             "headline, the paper's L_d in z": head._replace(Ld=on_z(head.Ld, paper.Ld[Z])),
             "headline, no actuator lead (lead = 1)": head._replace(lead=np.ones_like(head.lead)),
             "headline, eq (56)'s cross weight 1": head._replace(cross=1.0),
@@ -45,5 +48,9 @@ for name, g in variants.items():
     margins = " / ".join(f"{m:.3f}" for m in np.asarray(fig["margins"]))
     lines.append(f"{name}: largest tilt {float(fig['max_tilt_deg']):.1f} deg; bound margins "
                  f"{margins}" + ("; diverged" if diverged else ""))
+# Flown on to 60 s: does any set keep the flight?
+cfg60 = replay.sweep_flight(HERE.parent, 2757, 60.0)[0]
+lost60 = jax.jit(lambda g: metrics.flight_stats(cfg60, nominal, plant, g, key)[1])
+lines += [f"over 60 s, {name}: " + ("lost" if lost60(g) else "kept") for name, g in variants.items()]
 (HERE / "swaps.txt").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))

@@ -5,7 +5,9 @@
 # seeds 0 and 1).
 #   dob_back:   the paper's DOB (L_d = 4/s, no lead on d-hat), every other gain the headline's;
 #   no_dlead_z: the headline without the lead on d-hat in z;
-#   no_dlead_z_k5: no_dlead_z with a stiffer z and heading loop (k5 = 3), scenario 1 only.
+#   no_dlead_z_k5: no_dlead_z with a stiffer z and heading loop (k5 = 3), scenario 1 only;
+#   no_dlead_z_k56: no_dlead_z_k5 with a stiffer z-rate and yaw-rate loop too (k6 = 5): flown on
+#   both 4096-flight sets of scenarios 1 and 3, and on scenario 2's.
 set -euo pipefail
 cd "$(dirname "$0")/../../../.."
 D=results/sweep_seed1/flight2757/variants
@@ -22,8 +24,10 @@ save_gains(f"{D}/dob_back/gains.yaml", head._replace(Ld=paper.Ld, dlead=np.zeros
            src | {"changed": "Ld = paper's, dlead = 0"})
 no_dlead_z = head._replace(dlead=np.where(z, 0.0, head.dlead))
 save_gains(f"{D}/no_dlead_z/gains.yaml", no_dlead_z, src | {"changed": "dlead in z = 0"})
-save_gains(f"{D}/no_dlead_z_k5/gains.yaml", no_dlead_z._replace(k=np.where(z, 3.0, head.k)),
-           src | {"changed": "dlead in z = 0, k5 = 3"})
+k5 = no_dlead_z._replace(k=np.where(z, 3.0, head.k))
+save_gains(f"{D}/no_dlead_z_k5/gains.yaml", k5, src | {"changed": "dlead in z = 0, k5 = 3"})
+save_gains(f"{D}/no_dlead_z_k56/gains.yaml", k5._replace(k=np.where(np.arange(6) == 5, 5.0, k5.k)),
+           src | {"changed": "dlead in z = 0, k5 = 3, k6 = 5"})
 PY
 for v in dob_back no_dlead_z; do
   for s in scenario1 scenario3; do
@@ -40,3 +44,12 @@ for v in no_dlead_z no_dlead_z_k5; do
         --out $D/$v/sweep_scenario1_4096_seed$seed
   done
 done
+G=$D/no_dlead_z_k56
+for seed in 0 1; do
+  for s in scenario1 scenario3; do
+    python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario $s --seeds 4096 \
+        --seed $seed --horizon 50 --devices 2 --no-figures --quiet --out $G/sweep_${s}_4096_seed$seed
+  done
+done
+python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario scenario2 --seeds 4096 \
+    --horizon 50 --devices 2 --no-figures --quiet --out $G/sweep_scenario2_4096_seed0
