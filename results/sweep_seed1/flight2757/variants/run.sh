@@ -7,7 +7,8 @@
 #   no_dlead_z: the headline without the lead on d-hat in z;
 #   no_dlead_z_k5: no_dlead_z with a stiffer z and heading loop (k5 = 3), scenario 1 only;
 #   no_dlead_z_k56: no_dlead_z_k5 with a stiffer z-rate and yaw-rate loop too (k6 = 5): flown on
-#   both 4096-flight sets of scenarios 1 and 3 and on scenario 2's, then through the gate (gate.txt).
+#   both 4096-flight sets of scenarios 1 and 3, on scenario 2's, on scenario 3's with every rotor
+#   healthy, then through the gate (gate.txt).
 set -euo pipefail
 cd "$(dirname "$0")/../../../.."
 D=results/sweep_seed1/flight2757/variants
@@ -53,6 +54,9 @@ for seed in 0 1; do
 done
 python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario scenario2 --seeds 4096 \
     --horizon 50 --devices 2 --no-figures --quiet --out $G/sweep_scenario2_4096_seed0
+python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario scenario3 --seeds 4096 \
+    --horizon 50 --vary lam=uniform:1,1 --devices 2 --no-figures --quiet \
+    --out $G/sweep_scenario3_healthy
 out=$(mktemp -d)  # scratch: what the gate writes
 python -m tuning.optimize --init $G/gains.yaml --tune-filters --scenario scenario1 \
     --scenario scenario2 --scenario scenario3 --law sat --seeds 2 --horizon 25 --steps 1 \
