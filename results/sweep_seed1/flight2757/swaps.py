@@ -15,11 +15,12 @@ from experiments import replay
 HERE = Path(__file__).parent
 cfg, nominal, plant, key, gains = replay.sweep_flight(HERE.parent, 2757, 50.0)
 paper, head = gains["paper"], gains["tuned_gains"]
-Z = 4  # the z channel of L_d and dlead (x, y, roll, pitch, z, yaw)
+Z, Z_RATE = 4, 5  # z in L_d and dlead (x, y, roll, pitch, z, yaw); k5, k6: z and its rate
 
 
-def on_z(values, value):
-    return np.where(np.arange(6) == Z, value, values)
+def on_z(values, value, i=Z):
+    """`values` (6,) with entry i (default the z channel) set to `value`."""
+    return np.where(np.arange(6) == i, value, values)
 
 
 no_dlead = head._replace(dlead=np.zeros_like(head.dlead))
@@ -33,7 +34,7 @@ variants = {"paper": paper, "headline": head,
             "headline, no lead on d-hat in z, k5 = 3 (z and yaw)": head._replace(
                 dlead=on_z(head.dlead, 0.0), k=on_z(head.k, 3.0)),
             "headline, no lead on d-hat in z, k5 = 3, k6 = 5 (z and yaw rates)": head._replace(
-                dlead=on_z(head.dlead, 0.0), k=np.where(np.arange(6) == 5, 5.0, on_z(head.k, 3.0))),
+                dlead=on_z(head.dlead, 0.0), k=on_z(on_z(head.k, 3.0), 5.0, Z_RATE)),
             "headline, the paper's L_d in z": head._replace(Ld=on_z(head.Ld, paper.Ld[Z])),
             "headline, no actuator lead (lead = 1)": head._replace(lead=np.ones_like(head.lead)),
             "headline, eq (56)'s cross weight 1": head._replace(cross=1.0),
@@ -51,6 +52,7 @@ for name, g in variants.items():
 # Flown on to 60 s: does any set keep the flight?
 cfg60 = replay.sweep_flight(HERE.parent, 2757, 60.0)[0]
 lost60 = jax.jit(lambda g: metrics.flight_stats(cfg60, nominal, plant, g, key)[1])
-lines += [f"over 60 s, {name}: " + ("lost" if lost60(g) else "kept") for name, g in variants.items()]
+lines += [f"over 60 s, {name}: " + ("lost" if lost60(g) else "kept")
+          for name, g in variants.items()]
 (HERE / "swaps.txt").write_text("\n".join(lines) + "\n")
 print("\n".join(lines))

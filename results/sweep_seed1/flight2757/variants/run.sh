@@ -19,7 +19,7 @@ from tuning.gains_io import load_gains, save_gains
 D = "results/sweep_seed1/flight2757/variants"
 head = load_gains("results/tuning/tuned_gains.yaml")
 paper = scenarios.scenario1()[2]
-z = np.arange(6) == 4  # the z channel of dlead (x, y, roll, pitch, z, yaw)
+z = np.arange(6) == 4  # the z channel of dlead (x, y, roll, pitch, z, yaw); k5 acts on z
 src = {"from": "results/tuning/tuned_gains.yaml"}
 save_gains(f"{D}/dob_back/gains.yaml", head._replace(Ld=paper.Ld, dlead=np.zeros(6)),
            src | {"changed": "Ld = paper's, dlead = 0"})
@@ -49,7 +49,8 @@ G=$D/no_dlead_z_k56
 for seed in 0 1; do
   for s in scenario1 scenario3; do
     python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario $s --seeds 4096 \
-        --seed $seed --horizon 50 --devices 2 --no-figures --quiet --out $G/sweep_${s}_4096_seed$seed
+        --seed $seed --horizon 50 --devices 2 --no-figures --quiet \
+        --out $G/sweep_${s}_4096_seed$seed
   done
 done
 python -m tuning.sweep --gains paper --compare $G/gains.yaml --scenario scenario2 --seeds 4096 \
