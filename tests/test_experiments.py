@@ -797,3 +797,51 @@ def test_blend_set_pins_one_named_gain_after_blending_and_refuses_unknown_names(
                          str(tmp_path / "no.yaml")], capsys)
         assert status == 2 and len(err) == 1 and repr(bad) in err[0], (bad, err)
     assert not (tmp_path / "no.yaml").exists()
+
+
+def _two_set_flights(path, sets: dict) -> None:
+    """A flights.csv of len(diverged) flights per gain set: every metric 1.0 but those given."""
+    from tuning.flight_metrics import METRICS
+
+    lines = [",".join(["flight", "gains", "m", *METRICS, "diverged"])]
+    for label, cols in sets.items():
+        for i, div in enumerate(cols["diverged"]):
+            vals = [str(cols[c][i]) if c in cols else "1.0" for c in METRICS]
+            lines.append(",".join([str(i), label, "2.0", *vals, str(div).lower()]))
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_sweep_table_row_by_hand(tmp_path):
+    """Six flights: the paper's gains lose flight 5, the headline flights 4 and 5, so the ratios
+    are taken on flights 0–3 (the lost flights' 1000s must not count). By hand: RMS mean
+    1.5 / 2 = 0.75; p99 (linear) 1 + 0.97·2 = 2.94 against 2, 1.47; p95 tilt 5 + 0.85·20 = 22
+    against 10; chattering 2, 0.5, 1. Bound conditions: the paper's kept flights 0–4 with flight
+    4's l4 margin negative, 4 / 5; the headline's 0–3 with flight 0's l2 negative, 3 / 4."""
+    from experiments import sweep_table
+
+    big = 1000.0
+    (tmp_path / "s").mkdir()
+    _two_set_flights(tmp_path / "s" / "flights.csv", {
+        "paper": {"diverged": [False] * 5 + [True], "rms_pos_m": [2, 2, 2, 2, 2, big],
+                  "max_tilt_deg": [10, 10, 10, 10, 10, big], "chatter_U2": [1] * 5 + [big],
+                  "chatter_U3": [2] * 5 + [big], "margin_l4": [1, 1, 1, 1, -1, -1]},
+        "tuned_gains": {"diverged": [False] * 4 + [True, True], "rms_pos_m": [1, 1, 1, 3, big, big],
+                        "max_tilt_deg": [5, 5, 5, 25, big, big], "chatter_U2": [2] * 4 + [big] * 2,
+                        "chatter_U3": [1] * 4 + [big] * 2, "margin_l2": [-1, 1, 1, 1, -1, -1]}})
+    text = sweep_table.table([("hand", str(tmp_path / "s"))])
+    assert text.splitlines()[2] == ("| hand | 1 / 2 (1) | 0.750 / 1.470× | 2.20× "
+                                    "| 2.00 / 0.50 / 1.00× | 80 / 75 % |")
+
+
+def test_sweep_table_refuses_a_sweep_of_one_gain_set(tmp_path):
+    """A sweep without --compare has nothing to compare: one line, exit 2, nothing written."""
+    (tmp_path / "s").mkdir()
+    _two_set_flights(tmp_path / "s" / "flights.csv", {"paper": {"diverged": [False, False]}})
+    out = tmp_path / "table.md"
+    proc = subprocess.run([sys.executable, "-m", "experiments.sweep_table", "--sweeps",
+                           f"one={tmp_path / 's'}", "--out", str(out)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [
+        f"error: {tmp_path / 's'}/flights.csv: 1 gain sets, expected 2 (a sweep with --compare)"]
+    assert not out.exists()

@@ -63,10 +63,9 @@ def main():
                 dt = time.perf_counter() - t0
                 best[name] = min(best[name], dt)
                 print(f"  round {r} {name:13s} {dt:7.3f} s", flush=True)
-        f = best["forward"]
-        print(f"{horizon:4.0f} s x 64 best: forward {f:.3f} s, committed {best['vg committed']:.3f} s"
-              f" = {best['vg committed'] / f:.2f}x, variant {best['vg variant']:.3f} s ="
-              f" {best['vg variant'] / f:.2f}x", flush=True)
+        f, c, v = best["forward"], best["vg committed"], best["vg variant"]
+        print(f"{horizon:4.0f} s x 64 best: forward {f:.3f} s, committed {c:.3f} s"
+              f" = {c / f:.2f}x, variant {v:.3f} s = {v / f:.2f}x", flush=True)
         c, v = progs["vg committed"](gains, keys)[1], progs["vg variant"](gains, keys)[1]
         rel = max(float(abs(x - y).max() / (abs(x).max() + 1e-30))
                   for x, y in zip(jax.tree.leaves(c), jax.tree.leaves(v)))

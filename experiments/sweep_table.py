@@ -1,0 +1,110 @@
+"""The README's sweep table: the headline against the paper's gains, one row per committed sweep.
+
+    python -m experiments.sweep_table [--sweeps NAME=DIR ...] [--out results/sweep_table.md]
+
+Each DIR is a sweep's output folder (`python -m tuning.sweep --gains paper --compare G`): its
+flights.csv holds two gain sets on the same flights, the first the reference (the paper's gains)
+and the second the one judged. For each sweep the row gives the flights each set lost (and those
+only the second lost), then, over the flights neither lost (as the validation gate compares them,
+`tuning.gate.kept`), the second set's late RMS position error (mean and p99), p95 of its max tilt
+and its mean chattering of U2…U4, each as a ratio to the first set's on those flights, and last
+the fraction of each set's own kept flights whose bound conditions (49, 65, 80) hold, as
+summary.json counts it. Nothing is flown; the files are read as written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
+from tuning.gate import kept
+from tuning.io import cli_errors, write_atomic
+from tuning.sweep_io import read_flights
+
+SWEEPS = (("scenario 1", "results/sweep"),
+          ("scenario 1, base seed 1", "results/sweep_seed1"),
+          ("scenario 3", "results/sweep_scenario3"),
+          ("scenario 3, base seed 1", "results/sweep_scenario3_seed1"),
+          ("scenario 3, every rotor healthy", "results/sweep_scenario3_healthy"),
+          ("scenario 2, its lag-pole range", "results/sweep_scenario2"))
+HEADER = ("| sweep | lost, paper / headline (only the headline) | late RMS error, mean / p99 "
+          "| p95 tilt | chattering U2 / U3 / U4 | bound conditions hold, paper / headline |\n"
+          "|---|---|---|---|---|---|")
+
+
+def bounds_hold(m: dict) -> float:
+    """Fraction of the set's flights not lost whose three bound margins are all positive."""
+    ok = ~np.asarray(m["diverged"], bool)
+    margins = np.stack([np.asarray(m[c]) for c in MARGIN_COLS], axis=1)[ok]
+    return float(np.mean(np.all(margins > 0, axis=1))) if ok.any() else float("nan")
+
+
+def row(a: dict, b: dict) -> dict:
+    """The figures of gain set b against a (per-flight metrics of the same flights)."""
+    both = kept(a, b)
+    if not both.any():
+        raise ValueError("no flight that both gain sets kept")
+    da, db = (np.asarray(m["diverged"], bool) for m in (a, b))
+
+    def ratio(col, q):
+        return float(q(np.asarray(b[col])[both]) / q(np.asarray(a[col])[both]))
+
+    def pct(p):
+        return lambda x: np.percentile(x, p)
+
+    return dict(lost=(int(da.sum()), int(db.sum()), int((db & ~da).sum())),
+                rms=(ratio("rms_pos_m", np.mean), ratio("rms_pos_m", pct(99))),
+                tilt=ratio("max_tilt_deg", pct(95)),
+                chatter=tuple(ratio(c, np.mean) for c in CHATTER_COLS),
+                bounds=(bounds_hold(a), bounds_hold(b)))
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.4g}"
+
+
+def line(name: str, r: dict) -> str:
+    pa, pb, only = r["lost"]
+    return (f"| {name} | {pa} / {pb} ({only}) | {r['rms'][0]:.3f} / {r['rms'][1]:.3f}× "
+            f"| {r['tilt']:.2f}× | {' / '.join(f'{c:.2f}' for c in r['chatter'])}× "
+            f"| {_pct(r['bounds'][0])} / {_pct(r['bounds'][1])} % |")
+
+
+def table(sweeps) -> str:
+    rows = []
+    for name, folder in sweeps:
+        res = read_flights(Path(folder) / "flights.csv")
+        if len(res.metrics) != 2:
+            raise ValueError(f"{folder}/flights.csv: {len(res.metrics)} gain sets, expected 2 "
+                             "(a sweep with --compare)")
+        rows.append(line(name, row(*res.metrics.values())))
+    return "\n".join([HEADER, *rows]) + "\n"
+
+
+def _sweep(text: str) -> tuple[str, str]:
+    name, sep, folder = text.rpartition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"expected NAME=DIR, got {text!r}")
+    return name, folder
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m experiments.sweep_table",
+                                 description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--sweeps", nargs="+", type=_sweep, metavar="NAME=DIR",
+                    default=list(SWEEPS), help="row name and sweep folder (its flights.csv)")
+    ap.add_argument("--out", default="results/sweep_table.md")
+    args = ap.parse_args(argv)
+    text = table(args.sweeps)
+    write_atomic(args.out, text)
+    print(text, end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli_errors(main))
