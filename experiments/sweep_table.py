@@ -9,7 +9,8 @@ only the second lost), then, over the flights neither lost (as the validation ga
 `tuning.gate.kept`), the second set's late RMS position error (mean and p99), p95 of its max tilt
 and its mean chattering of U2…U4, each as a ratio to the first set's on those flights, and last
 the fraction of each set's own kept flights whose bound conditions (49, 65, 80) hold, as
-summary.json counts it. Nothing is flown; the files are read as written.
+summary.json counts it; – where no flight is left to count. Nothing is flown; the files are read
+as written.
 """
 
 from __future__ import annotations
@@ -31,9 +32,8 @@ SWEEPS = (("scenario 1", "results/sweep"),
           ("scenario 3, base seed 1", "results/sweep_scenario3_seed1"),
           ("scenario 3, every rotor healthy", "results/sweep_scenario3_healthy"),
           ("scenario 2, its lag-pole range", "results/sweep_scenario2"))
-HEADER = ("| sweep | lost, paper / headline (only the headline) | late RMS error, mean / p99 "
-          "| p95 tilt | chattering U2 / U3 / U4 | bound conditions hold, paper / headline |\n"
-          "|---|---|---|---|---|---|")
+HEADER = ("| sweep | lost, paper / {0} (only {0}) | late RMS error, mean / p99 | p95 tilt "
+          "| chattering U2 / U3 / U4 | bound conditions hold, paper / {0} |\n|---|---|---|---|---|---|")
 
 
 def bounds_hold(m: dict) -> float:
@@ -46,11 +46,11 @@ def bounds_hold(m: dict) -> float:
 def row(a: dict, b: dict) -> dict:
     """The figures of gain set b against a (per-flight metrics of the same flights)."""
     both = kept(a, b)
-    if not both.any():
-        raise ValueError("no flight that both gain sets kept")
     da, db = (np.asarray(m["diverged"], bool) for m in (a, b))
 
-    def ratio(col, q):
+    def ratio(col, q):  # nan where no flight is kept by both
+        if not both.any():
+            return float("nan")
         return float(q(np.asarray(b[col])[both]) / q(np.asarray(a[col])[both]))
 
     def pct(p):
@@ -63,18 +63,20 @@ def row(a: dict, b: dict) -> dict:
                 bounds=(bounds_hold(a), bounds_hold(b)))
 
 
-def _pct(x: float) -> str:
-    return f"{100 * x:.4g}"
+def _num(x: float, fmt: str) -> str:
+    return "–" if np.isnan(x) else format(x, fmt)
 
 
 def line(name: str, r: dict) -> str:
+    """One markdown row; – where a figure has no flight to stand on."""
     pa, pb, only = r["lost"]
-    return (f"| {name} | {pa} / {pb} ({only}) | {r['rms'][0]:.3f} / {r['rms'][1]:.3f}× "
-            f"| {r['tilt']:.2f}× | {' / '.join(f'{c:.2f}' for c in r['chatter'])}× "
-            f"| {_pct(r['bounds'][0])} / {_pct(r['bounds'][1])} % |")
+    ratios = (f"{_num(r['rms'][0], '.3f')} / {_num(r['rms'][1], '.3f')}× "
+              f"| {_num(r['tilt'], '.2f')}× | {' / '.join(_num(c, '.2f') for c in r['chatter'])}×")
+    bounds = " / ".join(_num(100 * x, ".4g") for x in r["bounds"])
+    return f"| {name} | {pa} / {pb} ({only}) | {ratios} | {bounds} % |"
 
 
-def table(sweeps) -> str:
+def table(sweeps, label: str = "the headline") -> str:
     rows = []
     for name, folder in sweeps:
         res = read_flights(Path(folder) / "flights.csv")
@@ -82,7 +84,7 @@ def table(sweeps) -> str:
             raise ValueError(f"{folder}/flights.csv: {len(res.metrics)} gain sets, expected 2 "
                              "(a sweep with --compare)")
         rows.append(line(name, row(*res.metrics.values())))
-    return "\n".join([HEADER, *rows]) + "\n"
+    return "\n".join([HEADER.format(label), *rows]) + "\n"
 
 
 def _sweep(text: str) -> tuple[str, str]:
@@ -98,9 +100,10 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--sweeps", nargs="+", type=_sweep, metavar="NAME=DIR",
                     default=list(SWEEPS), help="row name and sweep folder (its flights.csv)")
+    ap.add_argument("--label", default="the headline", help="what the second gain set is called")
     ap.add_argument("--out", default="results/sweep_table.md")
     args = ap.parse_args(argv)
-    text = table(args.sweeps)
+    text = table(args.sweeps, args.label)
     write_atomic(args.out, text)
     print(text, end="")
     return 0

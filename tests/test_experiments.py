@@ -845,3 +845,14 @@ def test_sweep_table_refuses_a_sweep_of_one_gain_set(tmp_path):
     assert proc.stderr.strip().splitlines() == [
         f"error: {tmp_path / 's'}/flights.csv: 1 gain sets, expected 2 (a sweep with --compare)"]
     assert not out.exists()
+
+
+def test_sweep_table_a_set_that_loses_every_flight_has_no_ratios():
+    """Nothing kept by both: the row still counts the losses, its figures are –."""
+    from experiments import sweep_table
+
+    m = {c: np.ones(2) for c in ("rms_pos_m", "max_tilt_deg", "chatter_U2", "chatter_U3",
+                                 "chatter_U4", "margin_l2", "margin_l4", "margin_l6")}
+    row = sweep_table.row(m | {"diverged": np.array([False, False])},
+                          m | {"diverged": np.array([True, True])})
+    assert sweep_table.line("x", row) == "| x | 0 / 2 (2) | – / –× | –× | – / – / –× | 100 / – % |"
