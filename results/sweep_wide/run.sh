@@ -5,9 +5,7 @@
 # rotor-lag pole 7–60 rad/s), 2048 flights per scenario, base seed 2. Then the table.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-WIDE=(--vary m=uniform:25% --vary I=uniform:25% --vary Cd=uniform:50% --vary lam=uniform:0.4,0.9
-      --vary t_fail=uniform:10,45 --vary W6=uniform:5,40 --vary thrust_max=uniform:20%
-      --vary noise_scale=uniform:0.25,3 --vary lag_pole=uniform:7,60)
+source results/sweep_wide/wide.sh
 for s in scenario1 scenario2 scenario3; do
   python -m tuning.sweep --gains paper --compare results/tuning/tuned_gains.yaml --scenario "$s" \
       --seeds 2048 --seed 2 --horizon 50 "${WIDE[@]}" --no-figures --quiet \
