@@ -14,9 +14,7 @@ sweep --scenario scenario3 --seeds 4096 --out $D/scenario3
 sweep --scenario scenario3 --seeds 4096 --seed 1 --out $D/scenario3_seed1
 sweep --scenario scenario3 --seeds 4096 --vary lam=uniform:1,1 --out $D/scenario3_healthy
 sweep --scenario scenario2 --seeds 4096 --out $D/scenario2
-WIDE=(--vary m=uniform:25% --vary I=uniform:25% --vary Cd=uniform:50% --vary lam=uniform:0.4,0.9
-      --vary t_fail=uniform:10,45 --vary W6=uniform:5,40 --vary thrust_max=uniform:20%
-      --vary noise_scale=uniform:0.25,3 --vary lag_pole=uniform:7,60)
+source results/sweep_wide/wide.sh
 for s in scenario1 scenario2 scenario3; do
   sweep --scenario $s --seeds 2048 --seed 2 "${WIDE[@]}" --out $D/wide_$s
 done

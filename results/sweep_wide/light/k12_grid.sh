@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Can a stiffer position loop buy back scenario 1's p99 under the paper's k2? The headline with
-# (k1, k2) = (2.5 | 3, 6 | 6.5) (the headline: 2.07, 7.84), flown as run.sh flies its sets: the
-# light airframes of scenarios 2 and 3 (256 flights, base seed 3) and the README's sweep flights
-# 0–511 of scenarios 1 and 3. Table: k12_grid.md.
+# (k1, k2) = (2.5 | 3, 6 | 6.5) (the headline: 2.07, 7.84), flown as run.sh flies its sets
+# (fly.sh). Table: k12_grid.md.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-D=results/sweep_wide/light
+source results/sweep_wide/light/fly.sh
 P=(k1_2.5_k2_6 k1_3_k2_6 k1_2.5_k2_6.5 k1_3_k2_6.5)
 python - "${P[@]}" <<'PY'
 import sys
@@ -18,16 +17,7 @@ for name in sys.argv[1:]:
     save_gains(f"results/sweep_wide/light/{name}/gains.yaml", head._replace(k=k),
                {"from": "results/tuning/tuned_gains.yaml", "changed": f"k1 = {k1}, k2 = {k2}"})
 PY
-for v in "${P[@]}"; do
-  for s in scenario2 scenario3; do
-    python -m tuning.sweep --gains paper --compare $D/$v/gains.yaml --scenario $s --seeds 256 \
-        --seed 3 --horizon 50 --vary m=uniform:1.6875,1.9125 --no-figures --quiet --out $D/$v/$s
-  done
-  for s in scenario1 scenario3; do
-    python -m tuning.sweep --gains paper --compare $D/$v/gains.yaml --scenario $s --seeds 512 \
-        --horizon 50 --no-figures --quiet --out $D/$v/spec_$s
-  done
-done
+for v in "${P[@]}"; do light "$v"; spec "$v"; done
 rows=()
 for v in headline k2_back k2_6.5 "${P[@]}"; do
   for s in scenario2 scenario3; do rows+=("$v, light $s=$D/$v/$s"); done

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Which of the headline's changes to the paper's gains loses the light airframes of ../run.sh:
-# scenarios 2 and 3 with the mass 15–25 % below the model's (1.6875–1.9125 kg; the other draws
-# the default spec's), 256 flights each (base seed 3), the paper's gains beside each set:
+# Which of the headline's changes to the paper's gains loses the light airframes of ../run.sh
+# (fly.sh: scenarios 2 and 3 with the mass 15–25 % below the model's, and the README's flights
+# 0–511 of scenarios 1 and 3 within the spec), the paper's gains beside each set:
 #   headline: results/tuning/tuned_gains.yaml;
 #   no_dlead: the headline without its lead on d-hat (dlead = 0);
 #   dob_back: the paper's DOB (L_d and no lead on d-hat), every other gain the headline's;
@@ -14,11 +14,9 @@
 #   k1_back, k2_back: the paper's k1 alone, k2 alone; k12_half: k1 and k2 halfway (geometric mean
 #   of the paper's and the headline's); k2_6.5, k2_7: the headline with k2 = 6.5, 7 (paper 6,
 #   headline 7.84).
-# Then the x, y sets within the spec: the README's sweep flights 0–511 (base seed 0, default spec)
-# of scenarios 1 and 3.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-D=results/sweep_wide/light
+source results/sweep_wide/light/fly.sh
 python - <<'PY'
 import numpy as np
 from dobjax import scenarios
@@ -45,31 +43,10 @@ for name, g, what in (
           for v in (6.5, 7.0))):
     save_gains(f"{D}/{name}/gains.yaml", g, src | {"changed": what})
 PY
-V=(${V_ONLY:-headline no_dlead dob_back k_back a_back l_back lead_back k12_back k3_back k4_back
-   k56_back k1_back k2_back k12_half k2_6.5 k2_7})
-XY=(${XY_ONLY:-headline k12_back k1_back k2_back k12_half k2_6.5 k2_7})
-for v in "${V[@]}"; do
-  for s in scenario2 scenario3; do
-    python -m tuning.sweep --gains paper --compare $D/$v/gains.yaml --scenario $s --seeds 256 \
-        --seed 3 --horizon 50 --vary m=uniform:1.6875,1.9125 --no-figures --quiet \
-        --out $D/$v/$s
-  done
-done
-for v in "${XY[@]}"; do
-  for s in scenario1 scenario3; do
-    python -m tuning.sweep --gains paper --compare $D/$v/gains.yaml --scenario $s --seeds 512 \
-        --horizon 50 --no-figures --quiet --out $D/$v/spec_$s
-  done
-done
-for s in scenario1 scenario3; do
-  rows=()
-  for v in "${XY[@]}"; do rows+=("$v=$D/$v/spec_$s"); done
-  python -m experiments.sweep_table --label "this set" --out $D/table_spec_$s.md \
-      --sweeps "${rows[@]}"
-done
-for s in scenario2 scenario3; do
-  rows=()
-  for v in "${V[@]}"; do rows+=("$v=$D/$v/$s"); done
-  python -m experiments.sweep_table --label "this set" --out $D/table_$s.md \
-      --sweeps "${rows[@]}"
-done
+V=(headline no_dlead dob_back k_back a_back l_back lead_back k12_back k3_back k4_back k56_back
+   k1_back k2_back k12_half k2_6.5 k2_7)
+XY=(headline k12_back k1_back k2_back k12_half k2_6.5 k2_7)
+for v in "${V[@]}"; do light "$v"; done
+for v in "${XY[@]}"; do spec "$v"; done
+for s in scenario1 scenario3; do table $D/table_spec_$s.md spec_$s "${XY[@]}"; done
+for s in scenario2 scenario3; do table $D/table_$s.md $s "${V[@]}"; done
