@@ -21,9 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from tuning.flight_metrics import CHATTER_COLS, MARGIN_COLS
+from tuning.flight_metrics import CHATTER_COLS
 from tuning.gate import kept
 from tuning.io import cli_errors, write_atomic
+from tuning.stats import bounds_hold
 from tuning.sweep_io import read_flights
 
 SWEEPS = (("scenario 1", "results/sweep"),
@@ -39,21 +40,14 @@ HEADER = ("| sweep | lost, paper / {0} (only {0}) | late RMS error, mean / p99 |
           "| chattering U2 / U3 / U4 | bound conditions hold, paper / {0} |\n|---|---|---|---|---|---|")
 
 
-def bounds_hold(m: dict) -> float:
-    """Fraction of the set's flights not lost whose three bound margins are all positive."""
-    ok = ~np.asarray(m["diverged"], bool)
-    margins = np.stack([np.asarray(m[c]) for c in MARGIN_COLS], axis=1)[ok]
-    return float(np.mean(np.all(margins > 0, axis=1))) if ok.any() else float("nan")
-
-
 def row(a: dict, b: dict) -> dict:
     """The figures of gain set b against a (per-flight metrics of the same flights)."""
     both = kept(a, b)
     da, db = (np.asarray(m["diverged"], bool) for m in (a, b))
 
-    def ratio(col, q):  # nan where no flight is kept by both
+    def ratio(col, q):  # None where no flight is kept by both
         if not both.any():
-            return float("nan")
+            return None
         return float(q(np.asarray(b[col])[both]) / q(np.asarray(a[col])[both]))
 
     def pct(p):
@@ -66,8 +60,8 @@ def row(a: dict, b: dict) -> dict:
                 bounds=(bounds_hold(a), bounds_hold(b)))
 
 
-def _num(x: float, fmt: str) -> str:
-    return "–" if np.isnan(x) else format(x, fmt)
+def _num(x: float | None, fmt: str, scale: float = 1.0) -> str:
+    return "–" if x is None else format(scale * x, fmt)
 
 
 def line(name: str, r: dict) -> str:
@@ -75,7 +69,7 @@ def line(name: str, r: dict) -> str:
     pa, pb, only = r["lost"]
     ratios = (f"{_num(r['rms'][0], '.3f')} / {_num(r['rms'][1], '.3f')}× "
               f"| {_num(r['tilt'], '.2f')}× | {' / '.join(_num(c, '.2f') for c in r['chatter'])}×")
-    bounds = " / ".join(_num(100 * x, ".4g") for x in r["bounds"])
+    bounds = " / ".join(_num(x, ".4g", 100) for x in r["bounds"])
     return f"| {name} | {pa} / {pb} ({only}) | {ratios} | {bounds} % |"
 
 

@@ -41,6 +41,14 @@ def describe(x) -> dict | None:
                 p95=float(q[1]), p99=float(q[2]), max=float(x.max()))
 
 
+def bounds_hold(m: dict) -> float | None:
+    """Fraction of a gain set's flights not lost whose bound margins (49, 65, 80) are all
+    positive; None if every flight was lost."""
+    ok = ~np.asarray(m["diverged"], bool)
+    margins = np.stack([np.asarray(m[c]) for c in MARGIN_COLS], axis=1)[ok]
+    return float(np.mean(np.all(margins > 0, axis=1))) if ok.any() else None
+
+
 def summarize(result: Result, meta: dict) -> dict:
     """The summary.json document: deterministic (no timings) for the same inputs; write it with
     `tuning.io.to_json` (a missing value is null, and `definitions.null` says why)."""
@@ -49,11 +57,10 @@ def summarize(result: Result, meta: dict) -> dict:
         n, div = len(m["diverged"]), m["diverged"].astype(bool)
         k = int(div.sum())
         ok = ~div
-        margins = np.stack([m[c] for c in MARGIN_COLS], axis=1)[ok]
         out["gains"][label] = dict(
             flights=n, diverged=k, divergence_rate=k / n,
             divergence_rate_ci95=list(wilson_interval(k, n)),
-            bound_conditions_hold=float(np.mean(np.all(margins > 0, axis=1))) if ok.any() else None,
+            bound_conditions_hold=bounds_hold(m),
             metrics={c: describe(m[c][ok]) for c in METRICS})
     labels = list(result.metrics)
     if len(labels) == 2:

@@ -22,3 +22,12 @@ table() {  # table OUT SWEEP SET...: one row per SET of $D/SET/SWEEP
   for v in "$@"; do rows+=("$v=$D/$v/$sweep"); done
   python -m experiments.sweep_table --label "this set" --out "$out" --sweeps "${rows[@]}"
 }
+grid() {  # grid OUT SET...: every SET's light and within-spec sweeps, a row each
+  local out=$1 rows=() v s
+  shift
+  for v in "$@"; do
+    for s in scenario2 scenario3; do rows+=("$v, light $s=$D/$v/$s"); done
+    for s in scenario1 scenario3; do rows+=("$v, spec $s=$D/$v/spec_$s"); done
+  done
+  python -m experiments.sweep_table --label "this set" --out "$out" --sweeps "${rows[@]}"
+}

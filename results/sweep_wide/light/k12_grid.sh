@@ -18,9 +18,4 @@ for name in sys.argv[1:]:
                {"from": "results/tuning/tuned_gains.yaml", "changed": f"k1 = {k1}, k2 = {k2}"})
 PY
 for v in "${P[@]}"; do light "$v"; spec "$v"; done
-rows=()
-for v in headline k2_back k2_6.5 "${P[@]}"; do
-  for s in scenario2 scenario3; do rows+=("$v, light $s=$D/$v/$s"); done
-  for s in scenario1 scenario3; do rows+=("$v, spec $s=$D/$v/spec_$s"); done
-done
-python -m experiments.sweep_table --label "this set" --out $D/k12_grid.md --sweeps "${rows[@]}"
+grid $D/k12_grid.md headline k2_back k2_6.5 "${P[@]}"

@@ -8,9 +8,4 @@ mkdir -p $D/main_job
 cp results/main_job/tuned_gains.yaml $D/main_job/gains.yaml
 light main_job
 spec main_job
-rows=()
-for v in headline k2_back main_job; do
-  for s in scenario2 scenario3; do rows+=("$v, light $s=$D/$v/$s"); done
-  for s in scenario1 scenario3; do rows+=("$v, spec $s=$D/$v/spec_$s"); done
-done
-python -m experiments.sweep_table --label "this set" --out $D/main_job.md --sweeps "${rows[@]}"
+grid $D/main_job.md headline k2_back main_job

@@ -16,9 +16,4 @@ mkdir -p $D/retune
 cp $G $D/retune/gains.yaml
 light retune
 spec retune
-rows=()
-for v in headline k2_back retune; do
-  for s in scenario2 scenario3; do rows+=("$v, light $s=$D/$v/$s"); done
-  for s in scenario1 scenario3; do rows+=("$v, spec $s=$D/$v/spec_$s"); done
-done
-python -m experiments.sweep_table --label "this set" --out $R/table.md --sweeps "${rows[@]}"
+grid $R/table.md headline k2_back retune
