@@ -6,6 +6,7 @@ import sys
 import numpy as np
 
 from dobjax.params import Params
+from experiments.divergence_causes import binned
 from tuning.sweep_io import read_flights
 
 EDGES = np.round(np.arange(0.75, 1.2501, 0.05), 2)
@@ -19,12 +20,10 @@ def main(dirs):
     print("|---|" + "---|" * len(bins))
     for d in dirs:
         r = read_flights(f"{d}/flights.csv")
-        (pa, a), (pb, b) = list(r.metrics.items())
+        a, b = r.metrics.values()
         ratio = np.asarray(r.draws["m"]) / Params().m
-        cells = []
-        for lo, hi in bins:
-            s = (ratio >= lo) & (ratio < hi)
-            cells.append(f"{a['diverged'][s].sum()} / {b['diverged'][s].sum()} ({s.sum()})")
+        cells = [f"{la} / {lb} ({n})" for (la, n), (lb, _) in
+                 zip(binned(a["diverged"], ratio, EDGES), binned(b["diverged"], ratio, EDGES))]
         print(f"| {d} | " + " | ".join(cells) + " |")
 
 
