@@ -3,7 +3,8 @@
     python -m experiments.target_search [--gains FILE] [--seeds 48,16,96] [--horizon 50]
                                         [--sigma0 0.1] [--popsize 12] [--generations 18]
                                         [--search-seed 1] [--lost-budget paper|FILE]
-                                        [--lost-margin 0] [--out results/target_search]
+                                        [--lost-margin 0] [--light N2,N3]
+                                        [--out results/target_search]
 
 The tuner descends a smooth surrogate on a few training flights; this asks the question the issue
 asks, directly. Each candidate is `--gains` with every tuned gain (k, l, L_d, ε, the command
@@ -24,6 +25,11 @@ instead of the paper's, less `--lost-margin` flights: a search for a point that 
 headline, say) in scenario 1 without losing more flights elsewhere. The margin stands against
 the selection: among some hundred candidates the best one's count on the search flights is low
 partly by chance.
+
+`--light N2,N3` adds N2 and N3 flights of scenarios 2 and 3 on light airframes (mass 15–25 %
+below the model's, `LIGHT`; the other draws the spec's), outside the spec, where a fast x, y
+velocity loop loses flights (docs/sweeps.md, "Outside the spec: the light airframe"). Only their
+lost flights count, priced as those of scenarios 2 and 3 against the same budget.
 
 The search flies flights 0 … N−1 of the seed scheme's base seed `--search-seed` (default 1): none
 of them is a flight of the sweeps, the gate or the frontier (base seed 0), so that the best point
@@ -59,6 +65,7 @@ FIELDS = optimize.TUNED + ("a", "lead", "cross")  # the searched gains, in log s
 LOST_PRICE = 0.05  # violation per flight lost beyond the paper's (scenarios 2 and 3)
 PENALTY = 10.0  # score per unit of violation: any infeasible point scores worse than the paper
 WORST = 1e3  # the score of a point whose figures are not finite
+LIGHT = (0.75, 0.85)  # the light airframes' mass, x the model's (results/sweep_wide/light)
 
 
 def to_x(g: Gains) -> np.ndarray:
@@ -92,6 +99,9 @@ def violation(r: dict, limits: CostConfig = CostConfig(), allowed: dict | None =
             v += max(0.0, excess / limits.max_saturation)
         if s != "scenario2" and np.isfinite(f["tilt_p95"]):
             v += max(0.0, f["tilt_p95"] / TILT_P95 - 1.0)
+    for s, f in r.get("light", {}).items():
+        budget = f["paper_lost"] if allowed is None else allowed[s]
+        v += LOST_PRICE * max(0, f["lost"] - budget)
     v += 0.5 * sum(1 for fail in r["gate"] if fail.endswith(("tilt", "bounds")))
     return v + (1.0 if "scenario1" not in r["scenarios"] else 0.0)
 
@@ -110,26 +120,45 @@ def allowance(ref: dict, margin: int) -> dict:
             if s != "scenario1"}
 
 
+def light_vary(name: str) -> list[str]:
+    """The sweep's `--vary` that makes scenario `name`'s airframes light (mass in `LIGHT`)."""
+    m = scenarios.get(name)[1].m
+    return [f"m=uniform:{LIGHT[0] * m:.10g},{LIGHT[1] * m:.10g}"]
+
+
 class Flights:
-    """The search flights of each scenario, with the paper's metrics on them flown once, and the
-    flights each scenario may lose (`allowed`): those the paper's gains, or `budget` gains, lose
-    there, less `margin` (and none fewer than none)."""
+    """The search flights of each scenario, and the `light` ones {scenario: flights} (keyed
+    "SCENARIO light"), with the paper's metrics on them flown once, and the flights each may lose
+    (`allowed`; scenario 1 none): those the paper's gains, or `budget` gains, lose there, less
+    `margin` (and none fewer than none)."""
 
     def __init__(self, seeds: dict, horizon: float, seed: int, budget: Gains | None = None,
-                 margin: int = 0):
-        self.seeds, self.horizon, self.seed = seeds, horizon, seed
+                 margin: int = 0, light: dict | None = None):
+        self.horizon, self.seed = horizon, seed
+        self.runs = {s: (s, n, []) for s, n in seeds.items()} | {
+            f"{s} light": (s, n, light_vary(s)) for s, n in (light or {}).items()}
         self.cfgs = {s: scenarios.get(s, horizon=horizon, disc="sat")[0] for s in SCENARIOS}
-        self.paper = {s: fly(s, {"paper": None}, n, horizon, seed)["paper"]
-                      for s, n in seeds.items()}
-        ref = self.paper if budget is None else {
-            s: fly(s, {"budget": budget}, n, horizon, seed)["budget"] for s, n in seeds.items()}
-        self.allowed = allowance(ref, margin)
+        self.paper = self._fly({"paper": None})
+        ref = self.paper if budget is None else self._fly({"budget": budget})
+        self.allowed = allowance({k: m[next(iter(m))] for k, m in ref.items()}, margin)
+
+    def _fly(self, sets: dict) -> dict:
+        """{run: {set: per-flight metrics}} of gain sets {name: Gains or None (the paper's)}."""
+        return {k: fly(s, sets, n, self.horizon, self.seed, vary)
+                for k, (s, n, vary) in self.runs.items()}
 
     def judge(self, sets: dict) -> dict:
-        """{name: judge result} of gain sets {name: Gains}."""
-        m = {s: {"paper": self.paper[s]} | fly(s, sets, n, self.horizon, self.seed)
-             for s, n in self.seeds.items()}
-        return {k: judge(k, m, self.cfgs) for k in sets}
+        """{name: judge result} of gain sets {name: Gains}; the light runs' lost flights (and the
+        paper's) under "light"."""
+        m = {k: self.paper[k] | ms for k, ms in self._fly(sets).items()}
+        spec = {k: ms for k, ms in m.items() if k in SCENARIOS}
+
+        def lost(ms, name):
+            return {key: int(np.sum(ms[k]["diverged"])) for key, k in
+                    (("lost", name), ("paper_lost", "paper"))}
+
+        return {name: judge(name, spec, self.cfgs) | {"light": {
+            k: lost(ms, name) for k, ms in m.items() if k not in SCENARIOS}} for name in sets}
 
 
 def summary(r: dict) -> dict:
@@ -140,7 +169,8 @@ def summary(r: dict) -> dict:
                    rms=[round(f["rms_mean"], 4), round(f["rms_p99"], 4)],
                    chatter=[round(c, 3) for c in f["chatter"]],
                    sat=[None if x is None else round(x, 4) for x in f["sat"]],
-                   tilt_p95=round(f["tilt_p95"], 3)) for name, f in s.items()})
+                   tilt_p95=round(f["tilt_p95"], 3)) for name, f in s.items()},
+                **r.get("light", {}))
 
 
 def main(argv=None) -> int:
@@ -162,16 +192,20 @@ def main(argv=None) -> int:
                          "and 3")
     ap.add_argument("--lost-margin", type=int, default=0,
                     help="flights fewer than the budget's that each of them may lose")
+    ap.add_argument("--light", type=_factors, default=[], metavar="N2,N3",
+                    help="flights of scenarios 2 and 3 on light airframes (none: none flown)")
     ap.add_argument("--out", default="results/target_search", help="folder")
     ap.add_argument("--resume", action="store_true", help="go on from OUT/state.pkl")
     args = ap.parse_args(argv)
-    seeds = [int(n) for n in args.seeds]
+    seeds, light = ([int(n) for n in v] for v in (args.seeds, args.light))
     if (len(seeds) != 3 or min(seeds) < 1 or any(n != f for n, f in zip(seeds, args.seeds))
+            or len(light) not in (0, 2) or min(light, default=1) < 1
+            or any(n != f for n, f in zip(light, args.light))
             or not args.sigma0 > 0 or args.popsize < 2 or args.generations < 0
             or args.search_seed == 0 or args.lost_margin < 0):
-        raise ValueError("--seeds takes three positive integers, --sigma0 > 0, --popsize >= 2, "
-                         "--generations >= 0, --search-seed not 0 (the sweeps' seed), "
-                         "--lost-margin >= 0")
+        raise ValueError("--seeds takes three positive integers, --light two, --sigma0 > 0, "
+                         "--popsize >= 2, --generations >= 0, --search-seed not 0 (the sweeps' "
+                         "seed), --lost-margin >= 0")
     import cma
 
     out = Path(args.out)
@@ -181,7 +215,7 @@ def main(argv=None) -> int:
     state = out / "state.pkl"
     run = dict(gains=args.gains, seeds=seeds, horizon=args.horizon, sigma0=args.sigma0,
                popsize=args.popsize, search_seed=args.search_seed, lost_budget=args.lost_budget,
-               lost_margin=args.lost_margin)
+               lost_margin=args.lost_margin, light=light)
     if args.resume:
         with open(state, "rb") as fh:
             es, best, done, was = pickle.load(fh)
@@ -192,7 +226,7 @@ def main(argv=None) -> int:
                                       {"seed": 1, "popsize": args.popsize, "verbose": -9})
         best, done = None, -1
     flights = Flights(dict(zip(SCENARIOS, seeds)), args.horizon, args.search_seed,
-                      budget, args.lost_margin)
+                      budget, args.lost_margin, dict(zip(SCENARIOS[1:], light)))
     for gen in range(done + 1, args.generations + 1):
         t0 = time.time()
         X = [to_x(base)] if gen == 0 else es.ask()

@@ -684,6 +684,38 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     assert target_search.score(frontier.judge("bad", m, cfgs)) == target_search.WORST
 
 
+def test_target_search_prices_the_light_flights_lost_beyond_their_budget_alone():
+    """A result that passes every check and loses 5 light scenario-3 flights where the paper's
+    gains lose 2: 3 × 0.05 beyond the paper's, 0.05 beyond a budget of 4, nothing beyond 6."""
+    from experiments import target_search
+
+    f = dict(lost=0, paper_lost=0, chatter=[1.0] * 3, sat=(None, None), tilt_p95=1.0)
+    r = dict(scenarios={"scenario1": f}, gate=[], targets=[],
+             light={"scenario3 light": dict(lost=5, paper_lost=2)})
+    assert math.isclose(target_search.violation(r), 0.15)
+    for budget, cost in ((4, 0.05), (6, 0.0)):
+        allowed = {"scenario3 light": budget}
+        assert math.isclose(target_search.violation(r, allowed=allowed), cost)
+
+
+def test_target_search_light_airframes_are_15_to_25_percent_below_the_models_mass(monkeypatch):
+    """The light runs fly the sweep's flights with the mass drawn in 1.6875–1.9125 kg (0.75 and
+    0.85 × the model's 2.25 kg, results/sweep_wide/light/fly.sh), keyed "SCENARIO light", and
+    their budget is the paper's lost flights there."""
+    from experiments import target_search
+
+    calls = []
+
+    def fake_fly(name, sets, n, horizon, seed, vary=()):
+        calls.append((name, n, seed, list(vary)))
+        return {k: {"diverged": np.arange(n) < (2 if vary else 1)} for k in sets}
+
+    monkeypatch.setattr(target_search, "fly", fake_fly)
+    flights = target_search.Flights({"scenario3": 4}, 50.0, 1, light={"scenario3": 6})
+    assert calls == [("scenario3", 4, 1, []), ("scenario3", 6, 1, ["m=uniform:1.6875,1.9125"])]
+    assert flights.allowed == {"scenario3": 1, "scenario3 light": 2}
+
+
 def test_target_search_allows_the_reference_losses_less_the_margin_never_below_none():
     from experiments import target_search
 
