@@ -34,6 +34,7 @@ class CtrlState(NamedTuple):
     z: jnp.ndarray  # (6,) DOB state, eq (27)
     u: jnp.ndarray  # (4,) the lead's motor model: the wrench motors of pole p̂ would apply
     q: jnp.ndarray  # (6,) d̂ low-passed at Gains.dlead_w, for the lead on d̂ (`dhat_lead`)
+    rho: jnp.ndarray  # () the thrust's effectiveness ρ̂ as the law takes it (`effectiveness`)
 
 
 def discontinuity(kind: str, eps):
@@ -55,14 +56,14 @@ def solve2(A, b):
 def initial_state(X0, gains: Gains, params: Params, cfg: Config) -> CtrlState:
     """H1, H5 at rest at the initial outputs; compensators 0; d̂(0) = 0 (docs/values.md); the
     lead's motor model at rest at the first command, so that U(0) = U_d(0); the lead on d̂ at
-    rest at d̂(0) = 0."""
+    rest at d̂(0) = 0; the thrust's effectiveness ρ̂(0) = 1, the model's."""
     zero = jnp.zeros(2, dtype=X0.dtype)
     H = [at_rest(X0[0:2]), at_rest(zero), at_rest(zero), at_rest(zero), at_rest(X0[8:10]),
          at_rest(zero)]
     H = Filter(stack([h.y for h in H]), stack([h.dy for h in H]))
     z0 = observer.initial_state(X0, gains.Ld, params)
     cs = CtrlState(H, jnp.zeros((7, 2), dtype=X0.dtype), z0, jnp.zeros(4, dtype=X0.dtype),
-                   jnp.zeros(6, dtype=X0.dtype))
+                   jnp.zeros(6, dtype=X0.dtype), jnp.ones((), dtype=X0.dtype))
     return cs._replace(u=law(X0, model.terms(X0, params), cs, gains, params, cfg)[0])
 
 
@@ -121,6 +122,20 @@ def allocate(U, gains: Gains, params: Params):
     return stack([u1, u2, u3, u4 + gains.yaw_yield * (jnp.clip(u4, -down, up) - u4)])
 
 
+def effectiveness(dhat, U1, gains: Gains, params: Params, t: dict):
+    """The thrust's effectiveness ρ̂ (docs/effectiveness.md): the law and the DOB take the
+    thrust U1 as ρ̂ U1 in the model of eq (26), and ρ̂ follows the altitude channel's estimate,
+    ρ̂̇ = ω h5 d̂5 / (g6(1,1) U1), ω = `gains.rho_w`.
+
+    On an airframe of mass m the thrust gives m_model / m times the acceleration the model
+    reckons (a weaker rotor less): the DOB sees the difference as d5, h5 d̂5 = (ρ − ρ̂) g6(1,1) U1
+    with the other vertical disturbances, and ρ̂ moves towards ρ at the rate ω. ω = 0 keeps ρ̂ = 1:
+    the paper's law. The thrust is taken as at least a quarter of the hover's, so a command near
+    zero does not blow the rate up. Returns ρ̂̇."""
+    floor = 0.25 * params.m * params.g * t["g6"][0]  # g6(1,1) · m g / 4
+    return gains.rho_w * model.h_diag(params)[4] * dhat[4] / jnp.maximum(t["g6"][0] * U1, floor)
+
+
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     """Control law, actuator lead, allocation and controller dynamics. Returns (U (4,),
     CtrlState rate, d̂ (6,)). The DOB is driven by U, the command the motors receive, or with
@@ -135,8 +150,10 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     if cfg.actuator_limits:
         U = allocate(U, gains, params)
         applied = dob_input(U, gains, params, cfg)
+    drho = effectiveness(dhat, applied[0], gains, params, t)
+    applied = applied * stack([cs.rho, 1.0, 1.0, 1.0])  # the thrust as the model takes it
     dz = observer.rate(dhat, X, applied, gains.Ld, params, t)
-    return U, CtrlState(dH, dw, dz, du, dq), dhat
+    return U, CtrlState(dH, dw, dz, du, dq, drho), dhat
 
 
 def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
@@ -193,7 +210,7 @@ def law(X, t: dict, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
     dw31 = -k3 * w31 + mv(A, v3 - y[3]) - mtv(g2, w22)
 
     U2, U3 = unstack(u1)
-    U_d = stack([U1, U2, U3, U4])
+    U_d = stack([U1 / cs.rho, U2, U3, U4])  # the effective thrust U1 from ρ̂ U1 (`effectiveness`)
     filter_in = stack([params.x1d, v1, v2, v3, params.x5d, v5]).astype(cs.H.y.dtype)
     dH = filter_rate(cs.H, filter_in, gains.a)
     dw = stack([dw11, dw12, dw13, dw21, dw22, dw31, dw51])

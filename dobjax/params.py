@@ -73,8 +73,10 @@ class Gains(NamedTuple):
     ±`dlead_clip`. `dob_sat` is, per wrench channel, the weight w with which the DOB takes the
     rotors' limits into the wrench it assumes applied (`controller.dob_input`, docs/dob_sat.md).
     `yaw_yield` is the weight w with which the yaw moment yields first where a rotor command would
-    pass its limit (`controller.allocate`, docs/yaw_yield.md). The defaults (lead 1, cross 1,
-    dlead 0, dob_sat 0, yaw_yield 0) are the paper's law exactly.
+    pass its limit (`controller.allocate`, docs/yaw_yield.md). `rho_w` is the rate ω at which the
+    law's estimate of the thrust's effectiveness follows the DOB's altitude channel
+    (`controller.effectiveness`, docs/effectiveness.md). The defaults (lead 1, cross 1, dlead 0,
+    dob_sat 0, yaw_yield 0, rho_w 0) are the paper's law exactly.
     """
 
     k: jnp.ndarray  # (6,) backstepping gains k1..k6
@@ -92,6 +94,7 @@ class Gains(NamedTuple):
     # (4,) weight w per wrench channel U1..U4 of the rotor limits in the DOB's input [-]; 0: none
     dob_sat: jnp.ndarray = np.zeros(4)
     yaw_yield: float = 0.0  # weight w of the yaw moment's yield at the rotor limits [-]; 0: none
+    rho_w: float = 0.0  # rate ω of the thrust-effectiveness estimate [rad/s]; 0: none (the paper)
 
 
 def paper_gains() -> Gains:
@@ -241,10 +244,11 @@ def _leaf(value, where: str, shape: tuple) -> np.ndarray | None:
 
 GAIN_SHAPES = {"k": (6,), "l": (3,), "Ld": (6,), "a": (6, 2), "eps": (), "lead": (4,),
                "cross": (), "dlead": (6,), "dlead_w": (), "dlead_clip": (), "dob_sat": (4,),
-               "yaw_yield": ()}
+               "yaw_yield": (), "rho_w": ()}
 
-# may be 0: no discontinuous term, cross term, d̂ lead, rotor limits in the DOB's input, yield
-NON_NEGATIVE = ("l", "cross", "dlead", "dob_sat", "yaw_yield")
+# may be 0: no discontinuous term, cross term, d̂ lead, rotor limits in the DOB's input, yield,
+# effectiveness estimate
+NON_NEGATIVE = ("l", "cross", "dlead", "dob_sat", "yaw_yield", "rho_w")
 
 
 def check_gains(gains: Gains, where: str = "gains") -> None:

@@ -56,6 +56,7 @@ class Hold(NamedTuple):
     queue: jnp.ndarray  # (control_delay + 1, 4) commands U_{j−delay} … U_j; queue[0] acts now
     Xm: jnp.ndarray  # (12,) the last measurement Y_j
     dhat: jnp.ndarray  # (6,) the DOB estimate at the last sample
+    rho: jnp.ndarray  # () the thrust's effectiveness ρ̂ at the last sample
 
 
 class Trajectory(NamedTuple):
@@ -63,7 +64,8 @@ class Trajectory(NamedTuple):
     X: jnp.ndarray  # (N, 12) paper ordering [x, y, vx, vy, φ, θ, p, q, z, ψ, vz, r]
     U: jnp.ndarray  # (N, 4) commanded [U1 N, U2..U4 N m]
     U_applied: jnp.ndarray  # (N, 4) acting on the body, after failure and rotor lag
-    d: jnp.ndarray  # (N, 6) true lumped disturbance B_d⁺(Ẋ − f(X, U)), eq (23) [N, N m]
+    # (N, 6) true lumped disturbance B_d⁺(Ẋ − f(X, U)), eq (23), U1 taken as ρ̂ U1 [N, N m]
+    d: jnp.ndarray
     dhat: jnp.ndarray  # (N, 6) DOB estimate, eq (27)
     wind: jnp.ndarray  # (N, 3) wind velocity, inertial [m/s]
     X_measured: jnp.ndarray  # (N, 12) what the controller saw: X (continuous), else Y_j held
@@ -92,11 +94,12 @@ def vector_field(t, s: State, n, t_step, cfg: Config, params: Params, gains: Gai
 
     `params` is the plant and its environment; `model` is what the controller and the DOB believe
     (eq 26: m, g, I) and fly to (the set-point). d is the lumped disturbance of eq 23 with respect
-    to that model, so a model mismatch shows up in d, as unmodeled dynamics do.
+    to that model, so a model mismatch shows up in d, as unmodeled dynamics do; with the thrust
+    taken as ρ̂ U1 (`controller.effectiveness`), as the law and the DOB take it.
     """
     U, dctrl, dhat = controller.control(s.X, s.ctrl, gains, model, cfg)
     Xdot, dlag, ddryden, out = plant_rates(t, s, U, n, t_step, cfg, params, model)
-    return State(Xdot, dctrl, dlag, ddryden), out | dict(dhat=dhat, X_measured=s.X)
+    return State(Xdot, dctrl, dlag, ddryden), out | dict(dhat=dhat, X_measured=s.X, rho=s.ctrl.rho)
 
 
 def held_field(t, s: State, hold: Hold, n, t_step, cfg: Config, params: Params, model: Params):
@@ -104,7 +107,8 @@ def held_field(t, s: State, hold: Hold, n, t_step, cfg: Config, params: Params, 
     (discrete-time control: the controller's states do not move between samples; `s.ctrl` is
     passed through untouched). Returns (Ṡ with ctrl = s.ctrl's structure left empty, outputs)."""
     Xdot, dlag, ddryden, out = plant_rates(t, s, hold.queue[0], n, t_step, cfg, params, model)
-    return State(Xdot, (), dlag, ddryden), out | dict(dhat=hold.dhat, X_measured=hold.Xm)
+    return State(Xdot, (), dlag, ddryden), out | dict(dhat=hold.dhat, X_measured=hold.Xm,
+                                                      rho=hold.rho)
 
 
 def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: Params):
@@ -133,11 +137,12 @@ def plant_rates(t, s: State, U, n, t_step, cfg: Config, params: Params, model: P
 
 def sample_outputs(X, out: dict, params: Params, model: Params) -> dict:
     """A logged sample's outputs from the `out` of a first stage evaluated at state X: with
-    d (eq 23, from that stage's Ẋ) and the rotor commands, which are computed once per sample
-    instead of at every step (`plant_rates` leaves them out)."""
+    d (eq 23, from that stage's Ẋ, the thrust taken as ρ̂ U1) and the rotor commands, which are
+    computed once per sample instead of at every step (`plant_rates` leaves them out)."""
     out = dict(out)
-    Xdot = out.pop("Xdot")
-    d = dynamics.Bd_pinv(Xdot - dynamics.f(X, out["U"], model), model)
+    Xdot, rho = out.pop("Xdot"), out.pop("rho")
+    U = out["U"] * vec.stack([rho, 1.0, 1.0, 1.0])
+    d = dynamics.Bd_pinv(Xdot - dynamics.f(X, U, model), model)
     return out | dict(d=d, rotor_cmd=faults.unmix(out["U"], params))
 
 
@@ -167,13 +172,15 @@ def control_sample(s: State, hold: Hold, j, key, cfg: Config, params: Params, ga
 
     ctrl, (U, dhat) = rk4(rate, 0.0, s.ctrl, cfg.control_every * cfg.dt, has_aux=True,
                           remat=cfg.checkpoint)
-    return s._replace(ctrl=ctrl), Hold(jnp.concatenate([hold.queue[1:], U[None]]), Y, dhat)
+    return s._replace(ctrl=ctrl), Hold(jnp.concatenate([hold.queue[1:], U[None]]), Y, dhat,
+                                     s.ctrl.rho)
 
 
 def initial_hold(s0: State, key, cfg: Config, params: Params, gains: Gains, model: Params):
     """(state, hold) after the sample at t = 0: the queue filled with U_0, the lag state at U_0's
     wrench (as `initial_state` does for continuous control)."""
-    empty = Hold(jnp.zeros((cfg.control_delay + 1, 4), s0.X.dtype), s0.X, jnp.zeros(6, s0.X.dtype))
+    empty = Hold(jnp.zeros((cfg.control_delay + 1, 4), s0.X.dtype), s0.X, jnp.zeros(6, s0.X.dtype),
+                 s0.ctrl.rho)
     s, hold = control_sample(s0, empty, 0, key, cfg, params, gains, model)
     queue = jnp.broadcast_to(hold.queue[-1], hold.queue.shape)
     return s._replace(lag=motors(queue[0], cfg, params)), hold._replace(queue=queue)

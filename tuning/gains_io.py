@@ -17,6 +17,8 @@ File layout:
                          # (docs/dob_sat.md); one float means all four; optional, default 0
     yaw_yield: float   # weight of the yaw moment's yield at the rotor limits (docs/yaw_yield.md);
                        # optional, default 0: the paper's law
+    rho_w: float       # rate of the thrust-effectiveness estimate [rad/s]
+                       # (docs/effectiveness.md); optional, default 0: the paper's law
     provenance: {...}  # free-form: scenario, seeds, cost before/after, date, version
 Floats are written with `repr`, so a round trip is exact.
 """
@@ -38,7 +40,8 @@ KEYS = tuple(GAIN_SHAPES) + ("provenance",)
 # the actuator lead lead1…lead4 (thrust, roll, pitch, yaw moment; docs/lead.md), eq (56)'s cross
 # weight (docs/cross.md), the lead on the DOB's estimate: τ per channel dlead1…dlead6,
 # dlead_w, dlead_clip (docs/dhat_lead.md), and the rotor limits' weight in the DOB's input per
-# wrench channel dob_sat1…dob_sat4 (docs/dob_sat.md), and yaw_yield (docs/yaw_yield.md).
+# wrench channel dob_sat1…dob_sat4 (docs/dob_sat.md), yaw_yield (docs/yaw_yield.md) and rho_w
+# (docs/effectiveness.md).
 SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
                 | {f"l{2 * i + 2}": ("l", i) for i in range(3)}
                 | {f"Ld{i + 1}": ("Ld", i) for i in range(6)}
@@ -47,7 +50,7 @@ SCALAR_GAINS = ({f"k{i + 1}": ("k", i) for i in range(6)}
                 | {f"dlead{i + 1}": ("dlead", i) for i in range(6)}
                 | {name: (name, None) for name in ("dlead_w", "dlead_clip")}
                 | {f"dob_sat{i + 1}": ("dob_sat", i) for i in range(4)}
-                | {"yaw_yield": ("yaw_yield", None)})
+                | {name: (name, None) for name in ("yaw_yield", "rho_w")})
 BROADCAST = ("lead", "dob_sat")  # a file may give one value for every channel of these
 
 

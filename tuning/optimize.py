@@ -132,7 +132,7 @@ def _fmt(v):
 def gains_table(paper: Gains, tuned: Gains) -> str:
     rows = [(n, _fmt(getattr(paper, n)), _fmt(getattr(tuned, n)))
             for n in ("k", "l", "Ld", "eps", "a", "lead", "cross", "dlead", "dob_sat",
-                      "yaw_yield")]
+                      "yaw_yield", "rho_w")]
     w0, w1 = (max(len(r[i]) for r in rows) for i in (0, 1))
     return "\n".join([f"{'gains':{w0}}  {'paper':{w1}}  tuned"]
                      + [f"{a:{w0}}  {b:{w1}}  {c}" for a, b, c in rows])
