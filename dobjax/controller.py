@@ -11,9 +11,10 @@ Beyond the paper, the law's output U_d passes through the actuator lead (`lead`,
 eq (56)'s cross term g2ᵀ z22 is weighted by `Gains.cross` (docs/cross.md), and the law may read
 the DOB's estimate through a clipped lead (`dhat_lead`, docs/dhat_lead.md), and the DOB may take
 the rotors' limits into the wrench it assumes applied (`dob_input`, docs/dob_sat.md), and the yaw
-moment may yield first where a rotor would pass its limit (`allocate`, docs/yaw_yield.md). With
-`lead` and `cross` at 1 and `dlead`, `dob_sat` and `yaw_yield` at 0, their defaults, the law is
-the paper's exactly.
+moment may yield first where a rotor would pass its limit (`allocate`, docs/yaw_yield.md), and
+the law and the DOB may take the thrust as ρ̂ U1 with an on-line estimate ρ̂ of its effectiveness
+(`effectiveness`, docs/effectiveness.md). With `lead` and `cross` at 1 and `dlead`, `dob_sat`,
+`yaw_yield` and `rho_w` at 0, their defaults, the law is the paper's exactly.
 """
 
 from __future__ import annotations

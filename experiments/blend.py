@@ -6,10 +6,11 @@ Every tuned gain g (k, l, L_d, ε, the command filters, the actuator lead and eq
 weight) becomes exp((1 − t) · log g_A + t · log g_B): A at t = 0, B at t = 1, the geometric mean
 at t = ½. A gain that a file leaves out is the paper's (lead and cross weight 1). The lead on
 d̂ (docs/dhat_lead.md), whose τ may be 0, the rotor limits' weight in the DOB's input
-(docs/dob_sat.md) and the yaw moment's yield (docs/yaw_yield.md) are not blended: they are
-A's. `--set NAME=VALUE` then sets one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6,
-eps, the actuator lead per channel lead1…lead4 (thrust, roll, pitch, yaw moment), cross, the
-lead on d̂: dlead1…dlead6, dlead_w, dlead_clip, dob_sat1…dob_sat4 and yaw_yield). `--chain F`
+(docs/dob_sat.md), the yaw moment's yield (docs/yaw_yield.md) and the thrust's effectiveness
+estimate (docs/effectiveness.md) are not blended: they are A's. `--set NAME=VALUE` then sets
+one scalar gain by its name (k1…k6, l2, l4, l6, Ld1…Ld6, eps, the actuator lead per channel
+lead1…lead4 (thrust, roll, pitch, yaw moment), cross, the lead on d̂: dlead1…dlead6, dlead_w,
+dlead_clip, dob_sat1…dob_sat4, yaw_yield and rho_w). `--chain F`
 then scales the natural frequency of the horizontal chain's command filters H2–H4 by F, damping kept
 (`experiments.sensitivity.scaled`, as its `--chain`). FILE's provenance names A, B, t and the
 settings; judge it as any other gains file (the gate's one-step run, the sweeps).

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 source results/sweep_wide/wide.sh
 for s in scenario1 scenario2 scenario3; do
-  python -m tuning.sweep --gains paper --compare results/tuning/tuned_gains.yaml --scenario "$s" \
+  python -m tuning.sweep --gains paper --compare results/tuning_no_rho/tuned_gains.yaml --scenario "$s" \
       --seeds 2048 --seed 2 --horizon 50 "${WIDE[@]}" --no-figures --quiet \
       --out "results/sweep_wide/$s"
 done

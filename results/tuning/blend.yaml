@@ -18,17 +18,18 @@ dlead_w: 20.0
 dlead_clip: 0.3
 dob_sat: [0.0, 1.0, 1.0, 1.0]
 yaw_yield: 1.0
+rho_w: 2.0
 provenance:
-  date: '2026-12-25T00:11:37+00:00'
+  date: '2026-12-25T10:01:04+00:00'
   version: 0.1.0
   command: python -m experiments.blend results/target_search_margin/best.yaml results/tuning_adam/tuned_gains.yaml
     --t 0.25 --set Ld6=4 --set dlead1=0.2944812222851224 --set dlead2=0.15807549310212918 --set dlead5=0.13139449958708027
     --set lead1=1 --set lead2=1.5 --set lead3=1.5 --set lead4=1 --set cross=0.95 --chain 1.15 --set dob_sat2=1
-    --set dob_sat3=1 --set dob_sat4=1 --set yaw_yield=1 --out results/tuning/blend.yaml
+    --set dob_sat3=1 --set dob_sat4=1 --set yaw_yield=1 --set rho_w=2 --out results/tuning/blend.yaml
   a: results/target_search_margin/best.yaml
   b: results/tuning_adam/tuned_gains.yaml
   t: 0.25
   set: {Ld6: 4.0, dlead1: 0.2944812222851224, dlead2: 0.15807549310212918, dlead5: 0.13139449958708027,
     lead1: 1.0, lead2: 1.5, lead3: 1.5, lead4: 1.0, cross: 0.95, dob_sat2: 1.0, dob_sat3: 1.0, dob_sat4: 1.0,
-    yaw_yield: 1.0}
+    yaw_yield: 1.0, rho_w: 2.0}
   chain: 1.15

@@ -10,12 +10,12 @@ python - "${P[@]}" <<'PY'
 import sys
 import numpy as np
 from tuning.gains_io import load_gains, save_gains
-head = load_gains("results/tuning/tuned_gains.yaml")
+head = load_gains("results/tuning_no_rho/tuned_gains.yaml")
 for name in sys.argv[1:]:
     _, k1, _, k2 = name.split("_")
     k = np.concatenate([[float(k1), float(k2)], np.asarray(head.k)[2:]])
     save_gains(f"results/sweep_wide/light/{name}/gains.yaml", head._replace(k=k),
-               {"from": "results/tuning/tuned_gains.yaml", "changed": f"k1 = {k1}, k2 = {k2}"})
+               {"from": "results/tuning_no_rho/tuned_gains.yaml", "changed": f"k1 = {k1}, k2 = {k2}"})
 PY
 for v in "${P[@]}"; do light "$v"; spec "$v"; done
 grid $D/k12_grid.md headline k2_back k2_6.5 "${P[@]}"

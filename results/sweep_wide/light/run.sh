@@ -2,7 +2,7 @@
 # Which of the headline's changes to the paper's gains loses the light airframes of ../run.sh
 # (fly.sh: scenarios 2 and 3 with the mass 15–25 % below the model's, and the README's flights
 # 0–511 of scenarios 1 and 3 within the spec), the paper's gains beside each set:
-#   headline: results/tuning/tuned_gains.yaml;
+#   headline: results/tuning_no_rho/tuned_gains.yaml;
 #   no_dlead: the headline without its lead on d-hat (dlead = 0);
 #   dob_back: the paper's DOB (L_d and no lead on d-hat), every other gain the headline's;
 #   k_back: the paper's k (eqs 32–80's k1…k6), every other gain the headline's;
@@ -22,9 +22,9 @@ import numpy as np
 from dobjax import scenarios
 from tuning.gains_io import load_gains, save_gains
 D = "results/sweep_wide/light"
-head = load_gains("results/tuning/tuned_gains.yaml")
+head = load_gains("results/tuning_no_rho/tuned_gains.yaml")
 paper = scenarios.scenario1()[2]
-src = {"from": "results/tuning/tuned_gains.yaml"}
+src = {"from": "results/tuning_no_rho/tuned_gains.yaml"}
 for name, g, what in (
         ("headline", head, "nothing"),
         ("no_dlead", head._replace(dlead=np.zeros(6)), "dlead = 0"),

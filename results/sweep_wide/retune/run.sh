@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 source results/sweep_wide/light/fly.sh
 R=results/sweep_wide/retune
-python -m tuning.optimize --init results/tuning/tuned_gains.yaml --tune-filters --scenario scenario1 \
+python -m tuning.optimize --init results/tuning_no_rho/tuned_gains.yaml --tune-filters --scenario scenario1 \
   --scenario scenario2 --scenario scenario3 --vary m=uniform:25% --seeds 4 --horizon 25 \
   --steps 10 --validate 128 --no-progress --out $R/tuned_gains.yaml > $R/gate.txt || true
 G=$R/tuned_gains.yaml

@@ -10,11 +10,11 @@ P=(rho_0.5 rho_1 rho_2 rho_4)
 python - "${P[@]}" <<'PY'
 import sys
 from tuning.gains_io import load_gains, save_gains
-head = load_gains("results/tuning/tuned_gains.yaml")
+head = load_gains("results/tuning_no_rho/tuned_gains.yaml")
 for name in sys.argv[1:]:
     w = float(name.split("_")[1])
     save_gains(f"results/sweep_wide/light/{name}/gains.yaml", head._replace(rho_w=w),
-               {"from": "results/tuning/tuned_gains.yaml", "changed": f"rho_w = {w}"})
+               {"from": "results/tuning_no_rho/tuned_gains.yaml", "changed": f"rho_w = {w}"})
 PY
 for v in "${P[@]}"; do
   [ -f $D/$v/spec_scenario3/flights.csv ] || { light "$v"; spec "$v"; }

@@ -19,5 +19,5 @@ dlead_clip: 0.3
 dob_sat: [0.0, 1.0, 1.0, 1.0]
 yaw_yield: 1.0
 rho_w: 2.0
-provenance: {date: '2026-12-25T09:40:36+00:00', version: 0.1.0, from: results/tuning/tuned_gains.yaml,
+provenance: {date: '2026-12-25T09:44:44+00:00', version: 0.1.0, from: results/tuning/tuned_gains.yaml,
   changed: rho_w = 2.0}
