@@ -27,15 +27,16 @@ from tuning.io import cli_errors, write_atomic
 from tuning.stats import bounds_hold
 from tuning.sweep_io import read_flights
 
-SWEEPS = (("scenario 1", "results/sweep"),
-          ("scenario 1, base seed 1", "results/sweep_seed1"),
-          ("scenario 3", "results/sweep_scenario3"),
-          ("scenario 3, base seed 1", "results/sweep_scenario3_seed1"),
-          ("scenario 3, every rotor healthy", "results/sweep_scenario3_healthy"),
-          ("scenario 2, its lag-pole range", "results/sweep_scenario2"),
-          ("scenario 1, outside the spec (2048)", "results/sweep_wide/scenario1"),
-          ("scenario 2, outside the spec (2048)", "results/sweep_wide/scenario2"),
-          ("scenario 3, outside the spec (2048)", "results/sweep_wide/scenario3"))
+R = "results/tuning_rho"  # the headline's sweeps (results/tuning_rho/run.sh)
+SWEEPS = (("scenario 1", f"{R}/sweep_scenario1"),
+          ("scenario 1, base seed 1", f"{R}/sweep_scenario1_seed1"),
+          ("scenario 3", f"{R}/sweep_scenario3"),
+          ("scenario 3, base seed 1", f"{R}/sweep_scenario3_seed1"),
+          ("scenario 3, every rotor healthy", f"{R}/sweep_scenario3_healthy"),
+          ("scenario 2, its lag-pole range", f"{R}/sweep_scenario2"),
+          ("scenario 1, outside the spec (2048)", f"{R}/wide_scenario1"),
+          ("scenario 2, outside the spec (2048)", f"{R}/wide_scenario2"),
+          ("scenario 3, outside the spec (2048)", f"{R}/wide_scenario3"))
 HEADER = ("| sweep | lost, paper / {0} (only {0}) | late RMS error, mean / p99 | p95 tilt "
           "| chattering U2 / U3 / U4 | bound conditions hold, paper / {0} |\n|---|---|---|---|---|---|")
 
