@@ -18,7 +18,7 @@ def _odd_gains():
                       lead=np.array([np.e / 2, 1.1, 1 / 3, 2.0]), cross=1 / 3,
                       dlead=np.array([0.1, 1 / 3, 0.0, 0.0, 0.2, 0.0]), dlead_w=7 * np.pi,
                       dlead_clip=1 / 7, dob_sat=np.array([0.0, 1 / 3, 1.0, np.pi]),
-                      yaw_yield=2 / 3)
+                      yaw_yield=2 / 3, rho_w=np.sqrt(2))
 
 
 def test_round_trip_is_exact(tmp_path):
@@ -81,6 +81,7 @@ BAD = {
     "short_dlead": (yaml.safe_dump(_good_doc() | {"dlead": [0.2, 0.2]}), "dlead"),
     "negative_dob_sat": (yaml.safe_dump(_good_doc() | {"dob_sat": [0, -1.0, 0, 0]}), "dob_sat"),
     "negative_yaw_yield": (yaml.safe_dump(_good_doc() | {"yaw_yield": -0.5}), "yaw_yield"),
+    "negative_rho_w": (yaml.safe_dump(_good_doc() | {"rho_w": -1.0}), "rho_w"),
     "zero_dlead_w": (yaml.safe_dump(_good_doc() | {"dlead_w": 0.0}), "dlead_w"),
     "zero_dlead_clip": (yaml.safe_dump(_good_doc() | {"dlead_clip": 0.0}), "dlead_clip"),
 }
@@ -97,7 +98,7 @@ def test_file_without_lead_or_cross_flies_the_paper_law(tmp_path):
     np.testing.assert_array_equal(g.lead, np.ones(4))
     assert g.cross == 1.0 and np.all(np.asarray(g.dlead) == 0.0)
     np.testing.assert_array_equal(g.dob_sat, np.zeros(4))
-    assert g.yaw_yield == 0.0
+    assert g.yaw_yield == 0.0 and g.rho_w == 0.0
     path.write_text(yaml.safe_dump(_good_doc() | {"cross": 0.0}))
     assert load_gains(path).cross == 0.0
 
