@@ -133,8 +133,14 @@ def effectiveness(dhat, U1, gains: Gains, params: Params, t: dict):
     with the other vertical disturbances, and ρ̂ moves towards ρ at the rate ω. ω = 0 keeps ρ̂ = 1:
     the paper's law. The thrust is taken as at least a quarter of the hover's, so a command near
     zero does not blow the rate up. Returns ρ̂̇."""
-    floor = 0.25 * params.m * params.g * t["g6"][0]  # g6(1,1) · m g / 4
-    return gains.rho_w * model.h_diag(params)[4] * dhat[4] / jnp.maximum(t["g6"][0] * U1, floor)
+    thrust = jnp.maximum(U1, 0.25 * params.m * params.g)
+    return gains.rho_w * model.h_diag(params)[4] * dhat[4] / (t["g6"][0] * thrust)
+
+
+def as_modelled(U, rho):
+    """The wrench U with its thrust taken as ρ̂ U1, as the law and the DOB model it
+    (`effectiveness`)."""
+    return U * stack([rho, 1.0, 1.0, 1.0])
 
 
 def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
@@ -152,8 +158,7 @@ def control(X, cs: CtrlState, gains: Gains, params: Params, cfg: Config):
         U = allocate(U, gains, params)
         applied = dob_input(U, gains, params, cfg)
     drho = effectiveness(dhat, applied[0], gains, params, t)
-    applied = applied * stack([cs.rho, 1.0, 1.0, 1.0])  # the thrust as the model takes it
-    dz = observer.rate(dhat, X, applied, gains.Ld, params, t)
+    dz = observer.rate(dhat, X, as_modelled(applied, cs.rho), gains.Ld, params, t)
     return U, CtrlState(dH, dw, dz, du, dq, drho), dhat
 
 

@@ -141,8 +141,7 @@ def sample_outputs(X, out: dict, params: Params, model: Params) -> dict:
     computed once per sample instead of at every step (`plant_rates` leaves them out)."""
     out = dict(out)
     Xdot, rho = out.pop("Xdot"), out.pop("rho")
-    U = out["U"] * vec.stack([rho, 1.0, 1.0, 1.0])
-    d = dynamics.Bd_pinv(Xdot - dynamics.f(X, U, model), model)
+    d = dynamics.Bd_pinv(Xdot - dynamics.f(X, controller.as_modelled(out["U"], rho), model), model)
     return out | dict(d=d, rotor_cmd=faults.unmix(out["U"], params))
 
 

@@ -86,22 +86,19 @@ def violation(r: dict, limits: CostConfig = CostConfig(), allowed: dict | None =
     """How far a `judge` result is from passing every gate check at `limits` (the tuner's
     defaults, as `judge` checks) and the issue's non-tracking targets (0: all pass); `allowed`
     {scenario: flights} replaces the paper's lost flights as the budget of scenarios 2 and 3."""
-    v = 0.0
+    def beyond(s, f):  # the price of the flights lost beyond the budget
+        budget = f["paper_lost"] if allowed is None else allowed[s]
+        return LOST_PRICE * max(0, f["lost"] - budget)
+
+    v = sum(beyond(s, f) for s, f in r.get("light", {}).items())
     for s, f in r["scenarios"].items():
-        if s == "scenario1":
-            v += f["lost"]
-        else:
-            budget = f["paper_lost"] if allowed is None else allowed[s]
-            v += LOST_PRICE * max(0, f["lost"] - budget)
+        v += f["lost"] if s == "scenario1" else beyond(s, f)
         v += sum(max(0.0, c / limits.max_chatter - 1.0) for c in f["chatter"])
         if f["sat"][0] is not None and s == "scenario3":  # the scenario with motor limits
             excess = f["sat"][0] - f["sat"][1] - limits.max_saturation
             v += max(0.0, excess / limits.max_saturation)
         if s != "scenario2" and np.isfinite(f["tilt_p95"]):
             v += max(0.0, f["tilt_p95"] / TILT_P95 - 1.0)
-    for s, f in r.get("light", {}).items():
-        budget = f["paper_lost"] if allowed is None else allowed[s]
-        v += LOST_PRICE * max(0, f["lost"] - budget)
     v += 0.5 * sum(1 for fail in r["gate"] if fail.endswith(("tilt", "bounds")))
     return v + (1.0 if "scenario1" not in r["scenarios"] else 0.0)
 
