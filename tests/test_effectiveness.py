@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from dobjax import model, paper_gains, scenarios, simulate
+from dobjax import controller
 from dobjax.controller import effectiveness
 from dobjax.params import Params
 
@@ -33,6 +34,22 @@ def test_the_rate_is_omega_h5_dhat5_over_the_vertical_thrust_acceleration_by_han
     got = float(effectiveness(dhat, 0.01, g, p, t))
     assert math.isclose(got, 0.7 * 3.0 / (cc * p.m * p.g / 4), rel_tol=1e-6)
     assert float(effectiveness(dhat, 20.0, paper_gains(), p, t)) == 0.0  # off: ρ̂ stays 1
+
+
+def test_the_law_computes_the_effective_thrust_and_the_motors_receive_it_over_rho():
+    """The law is written for the thrust ρ̂ U1: at the same state and controller state, ρ̂ = 2
+    sends half the thrust command of ρ̂ = 1 and the same moments (its g2 = ρ̂ U1 · g2u is the
+    same effective thrust), and the controller's other rates are the same."""
+    cfg, p, g = scenarios.scenario1()
+    X = jnp.zeros(12).at[8].set(-0.3).at[4].set(0.05).at[0].set(0.2)  # off the set point
+    cs = controller.initial_state(X, g, p, cfg)
+    t = model.terms(X, p)
+    one, two = (controller.law(X, t, cs._replace(rho=jnp.asarray(r)), g, p, cfg)
+                for r in (1.0, 2.0))
+    np.testing.assert_allclose(two[0][0], one[0][0] / 2, rtol=1e-12)
+    np.testing.assert_allclose(two[0][1:], one[0][1:], rtol=1e-12)
+    for a, b in zip(jax.tree.leaves(one[1:]), jax.tree.leaves(two[1:])):
+        np.testing.assert_allclose(a, b, rtol=1e-12)
 
 
 @pytest.fixture(scope="module")
