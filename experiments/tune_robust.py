@@ -56,14 +56,19 @@ def cost_curve(history, path):
     FigureCanvasAgg(fig)
     ax = fig.subplots()
     steps = [h["step"] for h in history]
-    ax.semilogy(steps, [h["loss"] for h in history], "k-o", ms=3, label="loss")
+    losses = [h["loss"] for h in history]
+    positive = min(losses) > 0
+    loss_ax = ax if positive else ax.twinx()  # --combine log: a mean of logs, on a linear axis
+    loss_ax.plot(steps, losses, "k-o", ms=3)
+    ax.plot([], [], "k-o", ms=3, label="loss" if positive else "loss (right axis, linear)")
     ax.semilogy(steps, [h["objective"] for h in history], label="objective (× paper)")
     for p in PENALTIES:
         ax.semilogy(steps, [max(h.get(p, 0.0), 1e-6) for h in history], lw=1,
                     label=p.replace("pen_", "penalty: "))
     rejected = [h["step"] for h in history if not h["accepted"]]
     if rejected:
-        ax.plot(rejected, [history[s]["loss"] for s in rejected], "rx", label="rejected step")
+        loss_ax.plot(rejected, [history[s]["loss"] for s in rejected], "rx")
+        ax.plot([], [], "rx", label="rejected step")
     ax.set_ylim(bottom=1e-6)
     ax.set_xlabel("optimizer step")
     ax.set_ylabel("relative to the paper gains")

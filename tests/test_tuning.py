@@ -288,6 +288,50 @@ def test_descent_step_regrows_the_step_after_new_best_points():
         assert [h["scale"] for h in meta["history"]] == pytest.approx(scales)
 
 
+def test_descent_step_compares_log_losses_by_difference():
+    """A loss that is a mean of logs (`--combine log`) may be near 0 or negative: a step is
+    refused when the loss rises by more than log 1.1 (10 % on the objectives' geometric mean),
+    not by 10 % of itself. 0.01 → 0.05 is accepted there and refused on a plain loss; −1 → −0.95
+    is accepted, −0.95 → −0.5 refused."""
+    import optax
+
+    opt = optax.sgd(0.1)
+    for log_loss, losses, accepted in ((True, [0.01, 0.05, -1.0, -0.95, -0.5],
+                                        [True, True, True, True, False]),
+                                       (False, [0.01, 0.05], [True, False])):
+        theta = {"k": jnp.zeros(1)}
+        tree = (theta, opt.init(theta), theta)
+        meta = dict(step=0, history=[], best=None, scale=1.0)
+        vg = _fake_vg(losses)
+        for _ in losses:
+            tree, meta = optimize.descent_step(tree, meta, vg, opt.update, None, 1.0, log_loss)
+        assert [h["accepted"] for h in meta["history"]] == accepted
+
+
+def test_log_combine_counts_each_scenario_by_its_ratio(problem):
+    """Two problems, the second the first with the paper's reference J divided by c = 50, so
+    that its objective is c times the first's (the cap raised out of the way). Combined by their
+    log, the loss is the two-copies loss + log(c) / 2 and its gradient is the same: a scenario
+    counts by its ratio, whatever its scale. Combined by their mean, the second one's gradient
+    dominates (c + 1) / 2 times the two-copies one."""
+    cfgs, _, (prob,), gains, _ = problem
+    theta = optimize.to_theta(gains, tune_filters=False, tune_lead=False, tune_cross=False)
+    c = 50.0
+    scaled = prob._replace(ref=prob.ref._replace(J=prob.ref.J / c))
+    out = {}
+    for combine in ("log", "mean"):
+        cc = cost.CostConfig(cap=1e6, combine=combine)
+        vg = jax.jit(jax.value_and_grad(
+            lambda th, ps: cost.loss(cfgs * 2, cc, ps, optimize.to_gains(th, gains))[0]))
+        out[combine] = [vg(theta, ps) for ps in ((prob, prob), (prob, scaled))]
+    (same, g_same), (mixed, g_mixed) = out["log"]
+    assert float(mixed - same) == pytest.approx(math.log(c) / 2, rel=1e-4)
+    for name in theta:
+        np.testing.assert_allclose(g_mixed[name], g_same[name], rtol=1e-3, atol=1e-7)
+    (_, g_same), (_, g_mixed) = out["mean"]
+    np.testing.assert_allclose(g_mixed["k"], (c + 1) / 2 * g_same["k"], rtol=1e-3)
+
+
 def test_bound_conditions_are_not_penalised_under_sensor_noise(field_problem):
     """With l far below the DOB error every bound condition fails: scenario 1 pays the penalty
     w · Σ (δ − r_j)² with r_j ≈ 1 − max‖h e‖ / l_j ≪ 0; scenario 3 (sensor noise) pays none, and

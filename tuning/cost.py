@@ -26,7 +26,10 @@ over the flights that did not diverge — a diverged flight is priced by the cap
   the tuned gains survive is flown at the edge (saturated, busy), and counting it against them
   would penalise the rescue. (With thrust-to-weight 2 a 50 % rotor loss pins the front rotor
   near its limit whatever the gains: only the saturation the gains add is theirs to answer for.)
-The loss is the mean over problems of objective + penalties.
+The loss is the mean over problems of objective + penalties; with `combine="log"`, of log(objective)
++ penalties: each scenario's objective then counts by its ratio, so that halving scenario 1's error
+(objective ≈ 0.1 at good gains) weighs as much as halving scenario 3's (≈ 2, where lost flights cost
+the cap), instead of a hundredth of it (docs/tuning.md, "Combining scenarios").
 """
 
 from __future__ import annotations
@@ -43,6 +46,7 @@ from dobjax.params import Config, Gains, Params
 from dobjax.sim import batch_budget, over_devices, per_flight
 
 OBJECTIVES = ("mean", "cvar", "mean+cvar")
+COMBINES = ("mean", "log")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -54,6 +58,7 @@ class CostConfig:
     cap: float = 10.0  # soft cap of one flight's relative cost, and the cost of a diverged flight
     objective: str = "mean+cvar"  # over flights: "mean", "cvar" or "mean+cvar" (their average)
     alpha: float = 0.25  # CVaR fraction (worst α of the flights)
+    combine: str = "mean"  # over scenarios: the mean of objective ("mean") or of log objective
     w_bound: float = 10.0  # weight of the bound-condition penalty
     safety: float = 0.25  # δ: required relative margin of each bound condition (docs/tuning.md)
     max_tilt: float = math.radians(25.0)  # limit of every flight's max |φ|, |θ| [rad]
@@ -215,7 +220,8 @@ def penalty_terms(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains, stat
 
 
 def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
-    """Objective + penalties of one problem, and its diagnostics."""
+    """Objective (its log with `combine="log"`) + penalties of one problem, and its diagnostics
+    (`objective` the objective itself)."""
     stats, diverged = batch_stats(cfg, cc, prob.model, prob.plants, gains, prob.keys,
                                   prob.settle)
     J = flight_costs(cc, raw_cost(cc, stats), diverged, prob.ref)
@@ -225,14 +231,14 @@ def problem_loss(cfg: Config, cc: CostConfig, prob: Problem, gains: Gains):
     penalty = sum(pen.values())
     aux = dict(objective=obj, penalty=penalty, rel_margin=r, n_diverged=jnp.sum(diverged),
                **{f"pen_{k}": v for k, v in pen.items()})
-    return obj + penalty, aux
+    return (jnp.log(obj) if cc.combine == "log" else obj) + penalty, aux
 
 
 def loss(cfgs: tuple, cc: CostConfig, problems: tuple, gains: Gains):
     """Scalar training loss over every problem (scenario) and a dict of diagnostics.
 
-    Diagnostics are averaged over problems (so objective + penalty = loss), `n_diverged` summed,
-    `rel_margin` the worst problem's per condition.
+    Diagnostics are averaged over problems (so objective + penalty = loss with `combine="mean"`),
+    `n_diverged` summed, `rel_margin` the worst problem's per condition.
     """
     parts = [problem_loss(cfg, cc, p, gains) for cfg, p in zip(cfgs, problems)]
     n = len(parts)

@@ -183,6 +183,9 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--objective", default=cc.objective, choices=cost.OBJECTIVES,
                    help="over flights: mean, CVaR of the worst --alpha, or their average")
     p.add_argument("--alpha", type=float, default=cc.alpha, help="CVaR tail fraction, in (0, 1]")
+    p.add_argument("--combine", default=cc.combine, choices=cost.COMBINES,
+                   help="over scenarios: the mean of each one's objective, or of its log (each "
+                        "scenario counts by its ratio to the paper: docs/tuning.md)")
     p.add_argument("--w-u", type=float, default=cc.w_u, help="control-effort weight")
     p.add_argument("--w-psi", type=float, default=cc.w_psi, help="heading-error weight [m²/rad²]")
     p.add_argument("--w-bound", type=float, default=cc.w_bound,
@@ -270,6 +273,9 @@ def check_args(args) -> None:
         if getattr(args, name) > training.MAX_FLIGHTS:
             raise ValueError(f"{flag(name)} must be at most {training.MAX_FLIGHTS}, got "
                              f"{getattr(args, name)}")
+    if args.combine == "log" and args.optimizer == "lm":
+        raise ValueError("--combine log needs an --optimizer other than lm: Levenberg-Marquardt "
+                         "minimises a sum of squares")
     if args.resample and args.optimizer in curvature.METHODS:
         raise ValueError(f"--resample needs a first-order --optimizer ({', '.join(OPTIMIZERS)}), "
                          f"not {args.optimizer}: its curvature would mix the flights of two steps")
@@ -295,10 +301,13 @@ def check_args(args) -> None:
         raise ValueError(f"--resume: no checkpoint {ckpt}")
 
 
-def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
+def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0,
+                 log_loss: bool = False):
     """One safeguarded descent step: evaluate at θ, then step or back off.
 
     A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
+    (with `log_loss`, a loss that is a mean of logs, `--combine log`: no worse than the best +
+    log(1 + REJECT), the same 10 % on the objectives' geometric mean)
     and no more flights diverged there than at the best point; otherwise θ goes back to the best
     point and the step length is halved (`scale`). A NaN gradient is never stepped on. Each new
     best point multiplies the step length by `grow`, up to the full step (`--regrow`; 1: never
@@ -310,8 +319,9 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
     finite = np.isfinite(val) and all(bool(jnp.all(jnp.isfinite(g)))
                                       for g in jax.tree.leaves(grad))
     best = meta["best"]
+    slack = math.log1p(REJECT) if log_loss else None if best is None else REJECT * best["loss"]
     ok = finite and (best is None
-                     or (val <= (1 + REJECT) * best["loss"] and n_div <= best["n_div"]))
+                     or (val <= best["loss"] + slack and n_div <= best["n_div"]))
     meta["history"].append(dict(
         step=meta["step"], loss=val, n_diverged=n_div, accepted=ok, scale=meta["scale"],
         best_loss=None if best is None else best["loss"],  # what the step was compared with
@@ -330,7 +340,7 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0):
 
 
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
-            "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "w_u", "w_psi",
+            "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "combine", "w_u", "w_psi",
             "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
             "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
             "tune_cross", "tune_dlead", "law", "mode", "monitor", "resample")
@@ -344,7 +354,7 @@ def run_id(args) -> dict:
 def cost_config(args) -> cost.CostConfig:
     return cost.CostConfig(
         w_psi=args.w_psi, w_u=args.w_u, objective=args.objective, alpha=args.alpha,
-        w_bound=args.w_bound, safety=args.safety,
+        combine=args.combine, w_bound=args.w_bound, safety=args.safety,
         max_tilt=math.radians(args.max_tilt), w_tilt=args.w_tilt, max_chatter=args.max_chatter,
         chatter_margin=args.chatter_margin, w_chatter=args.w_chatter,
         saturation_margin=args.saturation_margin,
@@ -451,7 +461,8 @@ def tune(args, cfgs, cc, problems, base, monitor=(), draw=None):
     for step in bar:
         theta = tree[0]
         problems = step_problems(draw, step, problems, meta, tree[2], cfgs, cc, base)
-        tree, meta = descent_step(tree, meta, vg, update, problems, args.regrow)
+        tree, meta = descent_step(tree, meta, vg, update, problems, args.regrow,
+                                  args.combine == "log")
         h = meta["history"][-1]
         if monitor and h["accepted"]:
             h["monitor_loss"] = monitor_loss(theta, monitor, cfgs, cc, base)
