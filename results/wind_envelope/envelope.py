@@ -4,10 +4,18 @@ and is then held to 40 s, the paper's and the headline's gains on the same fligh
 shows the wind its larger area, eq 16), so the pitch the airframe must hold climbs steeply near the
 end of the envelope. Run from the repository root:
 
-    python results/wind_envelope/envelope.py > results/wind_envelope/envelope.md
+    python results/wind_envelope/envelope.py [GAINS.yaml ...] > results/wind_envelope/envelope.md
+
+results/wind_envelope/envelope.md: `envelope.py results/tuning/tuned_gains.yaml
+results/tuning_no_rho/tuned_gains.yaml`.
+
+Each gains file given is a column after the paper's (default: the headline,
+results/tuning/tuned_gains.yaml).
 """
 
 from __future__ import annotations
+
+import sys
 
 import jax
 import jax.numpy as jnp
@@ -23,11 +31,12 @@ RAMP = np.array([0.0, 30.0, 31.0, 32.0])  # the first ramp over 0–30 s; the se
 LATE = 32.0  # the steady part of the flight [s]
 
 
-def main() -> None:
+def main(argv=None) -> None:
+    files = (sys.argv[1:] if argv is None else argv) or ["results/tuning/tuned_gains.yaml"]
     configure_jax()
     cfg, nominal, paper = scenarios.scenario1(horizon=40.0, dryden=False, failure=False,
                                               disc="sat")
-    sets = {"paper": paper, "headline": load_gains("results/tuning/tuned_gains.yaml")}
+    sets = {"paper": paper} | {f: load_gains(f) for f in files}
     n = len(WINDS)
     plants = jax.tree.map(lambda x: jnp.broadcast_to(jnp.asarray(x), (n,) + jnp.shape(x)),
                           nominal)
