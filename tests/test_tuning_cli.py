@@ -310,6 +310,29 @@ def test_training_and_validation_flights_are_disjoint_and_the_sweep_refies_valid
     assert not np.any(div)
 
 
+def test_validate_horizon_gates_on_the_sweeps_flights(tmp_path):
+    """With --validate-horizon H the gate flies H s flights with the spec's own failure onsets
+    (here 1.5–2.5 s), as `tuning.sweep --horizon H` draws them; training keeps its 1.5 s
+    flights with the onsets redrawn inside the first 70 % of its late window (0.5–1.2 s).
+    Without the flag the gate flies the training scenarios."""
+    vary = ["--vary", "t_fail=uniform:1.5,2.5"]
+    args = optimize.parse_args(_argv(tmp_path / "g.yaml", 1) + vary + ["--validate-horizon", "3"])
+    scen = optimize.setup(args)[0]
+    gated = optimize.gate_scenarios(args, scen)
+    cfg_t, nominal, spec_t, _ = scen["scenario1"]
+    cfg_g, _, spec_g, settle_g = gated["scenario1"]
+    assert (cfg_t.horizon, cfg_g.horizon, settle_g) == (HORIZON, 3.0, SETTLE)
+    entries = uncertainty.apply_overrides(uncertainty.load_spec(args.spec), args.vary)
+    swept, _ = uncertainty.active(entries, scenarios.scenario1(horizon=3.0)[0])  # tuning.sweep's
+    assert uncertainty.spec_dict(spec_g) == uncertainty.spec_dict(swept)
+    onsets = {name: np.asarray(training.draw_flights(s, 0, 0, 64, nominal)[0].t_fail)
+              for name, s in (("train", spec_t), ("gate", spec_g))}
+    assert 0.5 <= onsets["train"].min() and onsets["train"].max() <= 1.2
+    assert 1.5 <= onsets["gate"].min() and onsets["gate"].max() <= 2.5
+    plain = optimize.parse_args(_argv(tmp_path / "p.yaml", 1) + vary)
+    assert optimize.gate_scenarios(plain, scen) is scen
+
+
 def test_the_default_spec_is_recorded_relative_to_the_clone(tmp_path, monkeypatch):
     """A record names the built-in spec from the repository root, not the machine's absolute
     path, so `tune_robust --plots-only` reads it back in a clone anywhere; from outside the

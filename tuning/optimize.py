@@ -158,6 +158,11 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--seeds", type=int, default=8, help="training flights per scenario")
     p.add_argument("--validate", type=int, default=512,
                    help="validation flights per scenario and law (disjoint from training)")
+    p.add_argument("--validate-horizon", type=float, default=None, metavar="H",
+                   help="length of the gate's flights [s] (default --horizon, the training "
+                        "flights' length and failure window); given, the gate flies the spec's "
+                        "own failure onsets inside H, as tuning.sweep does: with the sweep's 50 "
+                        "the gate's flights are the sweep's flights 0 ... N-1")
     p.add_argument("--monitor", type=int, default=0,
                    help="monitor flights per scenario, disjoint from training and validation: "
                         "the result is the accepted step of lowest loss on them (an early stop); "
@@ -267,6 +272,10 @@ def check_args(args) -> None:
                              f"{getattr(args, name)}")
     if args.seed < 0:
         raise ValueError(f"--seed must be non-negative, got {args.seed}")
+    vh = args.validate_horizon
+    if vh is not None and not (math.isfinite(vh) and vh > args.settle):
+        raise ValueError(f"--validate-horizon must be a finite number above --settle "
+                         f"{args.settle:g}, got {vh}")
     if args.monitor < 0:
         raise ValueError(f"--monitor must be non-negative, got {args.monitor}")
     for name in ("seeds", "monitor"):
@@ -340,10 +349,10 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0,
 
 
 RUN_KEYS = ("scenario", "spec", "vary", "init", "airframe", "seeds", "seed", "horizon", "settle",
-            "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "combine", "w_u", "w_psi",
-            "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin", "w_chatter",
-            "max_saturation", "saturation_margin", "w_saturation", "tune_filters", "tune_lead",
-            "tune_cross", "tune_dlead", "law", "mode", "monitor", "resample")
+            "dt", "lr", "optimizer", "clip", "regrow", "objective", "alpha", "combine", "w_u",
+            "w_psi", "w_bound", "safety", "max_tilt", "w_tilt", "max_chatter", "chatter_margin",
+            "w_chatter", "max_saturation", "saturation_margin", "w_saturation", "tune_filters",
+            "tune_lead", "tune_cross", "tune_dlead", "law", "mode", "monitor", "resample")
 
 
 def run_id(args) -> dict:
@@ -363,15 +372,11 @@ def cost_config(args) -> cost.CostConfig:
 
 def setup(args):
     """Scenarios (cfg, nominal, spec), the training problems and the starting gains."""
-    entries = uncertainty.apply_overrides(uncertainty.load_spec(args.spec), args.vary)
     cc = cost_config(args)
     paper = paper_gains()
     if not args.settle < args.horizon:
         raise ValueError(f"--settle must be below --horizon {args.horizon:g}, got {args.settle}")
-    frame = airframe.overrides(args.airframe)
-    scen = {name: training.scenario_spec(name, entries, args.horizon, args.dt, args.settle, frame,
-                                         args.law)
-            for name in args.scenario + args.gate_scenario}
+    scen = scenarios_of(args, args.horizon)
     base = resolve_gains(args.init, paper)
     if args.tune_dlead and not np.any(np.asarray(base.dlead) > 0):
         raise ValueError(f"--tune-dlead: --init {args.init} leads no channel of the DOB's estimate "
@@ -381,6 +386,25 @@ def setup(args):
     problems = _problems(args, scen, cc, paper, args.seeds, training.TRAIN_OFFSET)
     cfgs = tuple(scen[name][0] for name in args.scenario)
     return scen, cc, cfgs, problems, paper, base
+
+
+def scenarios_of(args, horizon: float, span: float = training.ONSET_SPAN) -> dict:
+    """{name: (cfg, nominal, spec, settle)} of every `--scenario` and `--gate-scenario`, flown
+    `horizon` s with the failure onsets within the first `span` of the late window."""
+    entries = uncertainty.apply_overrides(uncertainty.load_spec(args.spec), args.vary)
+    frame = airframe.overrides(args.airframe)
+    return {name: training.scenario_spec(name, entries, horizon, args.dt, args.settle, frame,
+                                         args.law, span)
+            for name in args.scenario + args.gate_scenario}
+
+
+def gate_scenarios(args, scen: dict) -> dict:
+    """The scenarios the gate flies: the training ones, or with `--validate-horizon` H flights
+    of H s whose failure onsets are the spec's wherever they fall inside the flight's late window
+    (as `tuning.sweep` draws them)."""
+    if args.validate_horizon is None:
+        return scen
+    return scenarios_of(args, args.validate_horizon, span=1.0)
 
 
 def _problems(args, scen, cc, paper, count: int, start: int) -> tuple:
@@ -524,9 +548,10 @@ def main(argv=None) -> int:
               file=sys.stderr)
         return 1
     tuned = jax.tree.map(np.asarray, to_gains(theta, base))
-    report, checks = validation(args, scen, paper, tuned, cc)
+    gated = gate_scenarios(args, scen)
+    report, checks = validation(args, gated, paper, tuned, cc)
     print(gains_table(paper, tuned))
-    for name in scen:
+    for name in gated:
         print()
         print(gate.table(name, report[name]))
     print()
@@ -536,6 +561,7 @@ def main(argv=None) -> int:
     h0, hb = meta["history"][0], meta["history"][chosen["step"]]
     provenance = dict(
         run_id(args), validate=args.validate,
+        validate_horizon=gated[args.scenario[0]][0].horizon,
         gate_scenario=list(args.gate_scenario),
         train_flights=[training.TRAIN_OFFSET, training.TRAIN_OFFSET
                        + args.seeds * (meta["step"] if args.resample else 1)],
@@ -546,6 +572,7 @@ def main(argv=None) -> int:
         airframe=airframe.provenance(args.airframe) if args.airframe else None,
         uncertainty={n: uncertainty.spec_dict(s) for n, (_, _, s, _) in scen.items()},
         late_window_s={n: w for n, (_, _, _, w) in scen.items()},
+        validation_uncertainty={n: uncertainty.spec_dict(s) for n, (_, _, s, _) in gated.items()},
         cost=dataclasses.asdict(cc), wall_s=round(wall, 1), validation=report,
         gate={name: dict(passed=ok, detail=d) for name, ok, d in checks}, gate_passed=passed)
     target = out if passed else out.with_name(out.stem + ".rejected" + out.suffix)

@@ -17,7 +17,10 @@ Generalisation is checked where it matters, on the validation flights.
 The failure is put inside the horizon: where the spec's onset t_fail can fall outside
 [settle, settle + ONSET_SPAN·(horizon − settle)] (or the scenario's nominal onset does), it is
 redrawn uniformly inside it (`fit_onset`), so every training and validation flight meets the
-failure inside its late window and flies the last 30 % of that window after it.
+failure inside its late window and flies the last 30 % of that window after it. With
+`--validate-horizon H` the gate flies H s flights instead, and only an onset past the end of the
+late window is redrawn (`span` 1): with the sweep's horizon those are the sweep's own flights
+0 … N−1, failure onsets and all.
 """
 
 from __future__ import annotations
@@ -42,12 +45,13 @@ def train_start(step: int, seeds: int) -> int:
     return TRAIN_OFFSET + step * seeds
 
 
-def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float):
-    """The spec with t_fail inside [settle, settle + ONSET_SPAN (horizon − settle)], where the
+def fit_onset(spec: uncertainty.Spec, cfg: Config, nominal: Params, settle: float,
+              span: float = ONSET_SPAN):
+    """The spec with t_fail inside [settle, settle + span (horizon − settle)], where the
     scenario has a failure; settle < horizon."""
     if not cfg.failure:
         return spec
-    lo, hi = settle, settle + ONSET_SPAN * (cfg.horizon - settle)
+    lo, hi = settle, settle + span * (cfg.horizon - settle)
     entries = dict(spec)
     dist = entries.get("t_fail")
     support = dist.support() if dist is not None else (nominal.t_fail,) * 2
@@ -67,14 +71,14 @@ def late_window(cfg: Config, settle: float) -> float:
 
 
 def scenario_spec(name: str, entries: dict, horizon: float, dt: float, settle: float,
-                  overrides: dict | None = None, law: str = "tanh"):
+                  overrides: dict | None = None, law: str = "tanh", span: float = ONSET_SPAN):
     """(cfg with the training `law`, nominal Params, active spec, late window start) of a
-    scenario."""
+    scenario, its failure onsets within the first `span` of the late window (`fit_onset`)."""
     cfg, nominal, _ = scenarios.get(name, horizon=horizon, dt=dt, disc=law,
                                     **(overrides or {}))
     spec, _ = uncertainty.active(entries, cfg)
     settle = late_window(cfg, settle)
-    return cfg, nominal, fit_onset(spec, cfg, nominal, settle), settle
+    return cfg, nominal, fit_onset(spec, cfg, nominal, settle, span), settle
 
 
 def draw_flights(spec, seed: int, start: int, count: int, nominal: Params):
