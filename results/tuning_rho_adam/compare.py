@@ -35,8 +35,9 @@ def main(argv=None) -> None:
         n = len(np.asarray(head["rms_pos_m"]))
         paper, head0 = (first(m, n) for m in read_flights(
             Path("results/tuning_rho") / f"sweep_{scen}" / "flights.csv").metrics.values())
-        if not np.array_equal(np.asarray(head["diverged"]), head0["diverged"]) or not np.allclose(
-                np.asarray(head["rms_pos_m"], float), head0["rms_pos_m"], rtol=0.01, equal_nan=True):
+        same = np.array_equal(np.asarray(head["diverged"]), head0["diverged"]) and np.allclose(
+            np.asarray(head["rms_pos_m"], float), head0["rms_pos_m"], rtol=0.01, equal_nan=True)
+        if not same:
             raise SystemExit(f"error: {scen}: the headline's flights differ between the sweeps")
         print(line(f"{scen}, {n} flights: the headline", row(paper, head)))
         print(line(f"{scen}, {n} flights: {args.label}", row(paper, cand)))
