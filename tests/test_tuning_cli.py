@@ -314,7 +314,7 @@ def test_validate_horizon_gates_on_the_sweeps_flights(tmp_path):
     """With --validate-horizon H the gate flies H s flights with the spec's own failure onsets
     (here 1.5–2.5 s), as `tuning.sweep --horizon H` draws them; training keeps its 1.5 s
     flights with the onsets redrawn inside the first 70 % of its late window (0.5–1.2 s).
-    Without the flag the gate flies the training scenarios."""
+    Without the flag, or with H = --horizon, the gate flies the training scenarios."""
     vary = ["--vary", "t_fail=uniform:1.5,2.5"]
     args = optimize.parse_args(_argv(tmp_path / "g.yaml", 1) + vary + ["--validate-horizon", "3"])
     scen = optimize.setup(args)[0]
@@ -329,8 +329,9 @@ def test_validate_horizon_gates_on_the_sweeps_flights(tmp_path):
               for name, s in (("train", spec_t), ("gate", spec_g))}
     assert 0.5 <= onsets["train"].min() and onsets["train"].max() <= 1.2
     assert 1.5 <= onsets["gate"].min() and onsets["gate"].max() <= 2.5
-    plain = optimize.parse_args(_argv(tmp_path / "p.yaml", 1) + vary)
-    assert optimize.gate_scenarios(plain, scen) is scen
+    for flag in ([], ["--validate-horizon", str(HORIZON)]):
+        plain = optimize.parse_args(_argv(tmp_path / "p.yaml", 1) + vary + flag)
+        assert optimize.gate_scenarios(plain, scen) is scen
 
 
 def test_the_default_spec_is_recorded_relative_to_the_clone(tmp_path, monkeypatch):

@@ -159,10 +159,10 @@ def parse_args(argv=None) -> argparse.Namespace:
     p.add_argument("--validate", type=int, default=512,
                    help="validation flights per scenario and law (disjoint from training)")
     p.add_argument("--validate-horizon", type=float, default=None, metavar="H",
-                   help="length of the gate's flights [s] (default --horizon, the training "
-                        "flights' length and failure window); given, the gate flies the spec's "
-                        "own failure onsets inside H, as tuning.sweep does: with the sweep's 50 "
-                        "the gate's flights are the sweep's flights 0 ... N-1")
+                   help="length of the gate's flights [s] (default --horizon: the training "
+                        "flights' length and failure window); another H flies the spec's own "
+                        "failure onsets inside H, as tuning.sweep does: with the sweep's 50 the "
+                        "gate's flights are the sweep's flights 0 ... N-1")
     p.add_argument("--monitor", type=int, default=0,
                    help="monitor flights per scenario, disjoint from training and validation: "
                         "the result is the accepted step of lowest loss on them (an early stop); "
@@ -401,8 +401,8 @@ def scenarios_of(args, horizon: float, span: float = training.ONSET_SPAN) -> dic
 def gate_scenarios(args, scen: dict) -> dict:
     """The scenarios the gate flies: the training ones, or with `--validate-horizon` H flights
     of H s whose failure onsets are the spec's wherever they fall inside the flight's late window
-    (as `tuning.sweep` draws them)."""
-    if args.validate_horizon is None:
+    (as `tuning.sweep` draws them); H = `--horizon` is the default."""
+    if args.validate_horizon in (None, args.horizon):
         return scen
     return scenarios_of(args, args.validate_horizon, span=1.0)
 

@@ -14,4 +14,4 @@ for h in 25 50; do
     --scenario scenario2 --scenario scenario3 --law sat --seeds 2 --horizon 25 --steps 1 \
     --validate 512 --validate-horizon $h --no-progress --out $R/t0.25_gate$h.yaml \
     > $R/t0.25_gate$h.txt
-done
+done  # (--validate-horizon 25 = --horizon: the headline's own gate, results/tuning/gate.txt)
