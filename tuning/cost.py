@@ -29,7 +29,7 @@ over the flights that did not diverge — a diverged flight is priced by the cap
 The loss is the mean over problems of objective + penalties; with `combine="log"`, of log(objective)
 + penalties: each scenario's objective then counts by its ratio, so that halving scenario 1's error
 (objective ≈ 0.1 at good gains) weighs as much as halving scenario 3's (≈ 2, where lost flights cost
-the cap), instead of a hundredth of it (docs/tuning.md, "Combining scenarios").
+the cap), instead of a twentieth of it (docs/tuning.md, "Combining scenarios").
 """
 
 from __future__ import annotations

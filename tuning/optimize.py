@@ -315,9 +315,9 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0,
     """One safeguarded descent step: evaluate at θ, then step or back off.
 
     A step is taken from θ only if its loss is no worse than (1 + REJECT) times the best loss seen
-    (with `log_loss`, a loss that is a mean of logs, `--combine log`: no worse than the best +
-    log(1 + REJECT), the same 10 % on the objectives' geometric mean)
-    and no more flights diverged there than at the best point; otherwise θ goes back to the best
+    and no more flights diverged there than at the best point (with `log_loss`, a mean of logs as
+    `--combine log` makes, the loss may be ≤ 0: no worse than the best + log(1 + REJECT), the same
+    10 % on the objectives' geometric mean); otherwise θ goes back to the best
     point and the step length is halved (`scale`). A NaN gradient is never stepped on. Each new
     best point multiplies the step length by `grow`, up to the full step (`--regrow`; 1: never
     regrown), so that one refused step need not slow the rest of the run.
@@ -328,9 +328,9 @@ def descent_step(tree, meta: dict, vg, update, problems, grow: float = 1.0,
     finite = np.isfinite(val) and all(bool(jnp.all(jnp.isfinite(g)))
                                       for g in jax.tree.leaves(grad))
     best = meta["best"]
-    slack = math.log1p(REJECT) if log_loss else None if best is None else REJECT * best["loss"]
-    ok = finite and (best is None
-                     or (val <= best["loss"] + slack and n_div <= best["n_div"]))
+    if best is not None:
+        limit = (best["loss"] + math.log1p(REJECT)) if log_loss else (1 + REJECT) * best["loss"]
+    ok = finite and (best is None or (val <= limit and n_div <= best["n_div"]))
     meta["history"].append(dict(
         step=meta["step"], loss=val, n_diverged=n_div, accepted=ok, scale=meta["scale"],
         best_loss=None if best is None else best["loss"],  # what the step was compared with
