@@ -27,7 +27,7 @@ from tuning.io import cli_errors, write_atomic
 from tuning.stats import bounds_hold
 from tuning.sweep_io import read_flights
 
-R = "results/tuning_rho"  # the headline's sweeps (results/tuning_rho/run.sh)
+R = "results/tuning_blend"  # the headline's sweeps (results/tuning_blend/run.sh)
 SWEEPS = (("scenario 1", f"{R}/sweep_scenario1"),
           ("scenario 1, base seed 1", f"{R}/sweep_scenario1_seed1"),
           ("scenario 3", f"{R}/sweep_scenario3"),

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The validation gate on the sweep's own flights (--validate-horizon 50: flights 0-511 of the
-# README's 50 s sweeps, failure onsets 20-40 s) for the headline and for the log-combined Adam
-# run from it (results/tuning_rho_log), as the headline's one-step gate run
-# (results/tuning/run.sh) with that one flag. Run from the repository root:
+# README's 50 s sweeps, failure onsets 20-40 s) for the headline of the day (results/tuning_rho,
+# now the one before the headline) and for the log-combined Adam run from it
+# (results/tuning_rho_log), as the headline's one-step gate run (results/tuning/run.sh) with that
+# one flag. Run from the repository root:
 #   bash results/gate50/run.sh
 set -u
 R=results/gate50
@@ -11,7 +12,7 @@ gate50() {
     --scenario scenario3 --law sat --seeds 2 --horizon 25 --steps 1 --validate 512 \
     --validate-horizon 50 --no-progress --out "$R/$2.yaml" > "$R/$2.txt"
 }
-gate50 results/tuning/tuned_gains.yaml headline
+gate50 results/tuning_rho/tuned_gains.yaml headline
 gate50 results/tuning_rho_log/tuned_gains.yaml log_combined
 python - <<'PY'
 import numpy as np

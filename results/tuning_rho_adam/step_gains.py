@@ -3,7 +3,7 @@
     python results/tuning_rho_adam/step_gains.py STEP OUT.yaml [--dir results/tuning_rho_adam]
 
 The decision variables of step STEP (`history.json`), over the run's start gains (the headline,
-results/tuning/tuned_gains.yaml) for everything the run did not tune.
+results/tuning_rho/tuned_gains.yaml) for everything the run did not tune.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ def main(argv=None) -> None:
     ap.add_argument("step", type=int)
     ap.add_argument("out")
     ap.add_argument("--dir", default="results/tuning_rho_adam")
-    ap.add_argument("--start", default="results/tuning/tuned_gains.yaml")
+    ap.add_argument("--start", default="results/tuning_rho/tuned_gains.yaml")
     args = ap.parse_args(argv)
     history = json.loads((Path(args.dir) / "history.json").read_text())
     theta = {n: jnp.asarray(v) for n, v in history[args.step]["theta"].items()}

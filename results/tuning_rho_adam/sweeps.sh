@@ -11,6 +11,6 @@ cand=${1:-$R/step5_gate.yaml}
 out=${2:-$R}
 n=${3:-1024}
 for s in scenario1 scenario3; do
-  python -m tuning.sweep --gains results/tuning/tuned_gains.yaml --compare "$cand" \
+  python -m tuning.sweep --gains results/tuning_rho/tuned_gains.yaml --compare "$cand" \
     --scenario $s --seeds "$n" --horizon 50 --no-figures --quiet --out "$out/sweep_$s"
 done

@@ -1,13 +1,13 @@
 """How much steady wind each gain set holds: scenario 1's airframe in calm air (no turbulence, no
 rotor failure), a head wind along x that rises from 0 over the first 30 s (eq 12's 1 − cos ramp)
-and is then held to 40 s, the paper's and the headline's gains on the same flights. The drag grows with the wind and with the pitch (the tilted airframe
-shows the wind its larger area, eq 16), so the pitch the airframe must hold climbs steeply near the
-end of the envelope. Run from the repository root:
+and is then held to 40 s, the paper's and the headline's gains on the same flights. The drag
+grows with the wind and with the pitch (the tilted airframe shows the wind its larger area,
+eq 16), so the pitch the airframe must hold climbs steeply near the end of the envelope. Run from the repository root:
 
     python results/wind_envelope/envelope.py [GAINS.yaml ...] > results/wind_envelope/envelope.md
 
 results/wind_envelope/envelope.md: `envelope.py results/tuning/tuned_gains.yaml
-results/tuning_no_rho/tuned_gains.yaml`.
+results/tuning_rho/tuned_gains.yaml` (the headline and the headline before it).
 
 Each gains file given is a column after the paper's (default: the headline,
 results/tuning/tuned_gains.yaml).

@@ -6,7 +6,7 @@
 set -eu
 R=results/tuning_rho_log50_resample/blend
 for t in 0.25 0.5; do
-  python -m experiments.blend results/tuning/tuned_gains.yaml \
+  python -m experiments.blend results/tuning_rho/tuned_gains.yaml \
     results/tuning_rho_log50_resample/tuned_gains.yaml --t $t --out $R/t$t.yaml
   bash results/tuning_rho_adam/sweeps.sh $R/t$t.yaml $R/t$t 1024
   python results/tuning_rho_adam/compare.py --dir $R/t$t --label "t = $t" > $R/t$t/compare.md
