@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The headline with the thrust's effectiveness estimate on at rho_w = 2 rad/s
-# (docs/effectiveness.md; results/sweep_wide/light/rho/ chose the rate), every other gain the
-# headline's: through the gate (the headline's one-step run, which writes tuned_gains.yaml only
-# if they pass), the figures, then every sweep of the README's table on the same flights: scenarios
-# 1 and 3 with base seeds 0 and 1, scenario 3 with every rotor healthy, scenario 2 (4096 flights
-# each), and the wide sweeps of results/sweep_wide (2048 each, base seed 2). Then the table
-# (table.md). Run from anywhere:
+# The headline before the effectiveness estimate (results/tuning_no_rho) with the estimate on at
+# rho_w = 2 rad/s (docs/effectiveness.md; results/sweep_wide/light/rho/ chose the rate), every
+# other gain its own: the headline of the afternoon of 2026-12-25, before the blend that is the
+# headline now (results/tuning/run.sh). Through the gate (the headline's one-step run, which writes
+# tuned_gains.yaml only if they pass), the figures, then every sweep of the README's table on the
+# same flights (results/tuning/sweeps.sh) and its table (table.md). The gate's three other sets:
+# other_seeds/ (bash results/tuning/other_seeds/run.sh results/tuning_rho/tuned_gains.yaml
+# results/tuning_rho/other_seeds). Run from anywhere:
 #   bash results/tuning_rho/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
