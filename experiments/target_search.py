@@ -4,6 +4,7 @@
                                         [--sigma0 0.1] [--popsize 12] [--generations 18]
                                         [--search-seed 1] [--lost-budget paper|FILE]
                                         [--lost-margin 0] [--light N2,N3]
+                                        [--aim scenario1|scenario3] [--ceiling 0.5]
                                         [--out results/target_search]
 
 The tuner descends a smooth surrogate on a few training flights; this asks the question the issue
@@ -19,6 +20,16 @@ issue's targets: each flight lost in scenario 1, each flight lost beyond the pap
 scenarios 2 and 3 (0.05 each), each chattering ratio above 2×, the saturated time above the
 paper's + 0.02 (per 0.02), the p95 tilt above 1.2× the paper's, a tilt or bound check failed.
 A score below 0.5 meets the target on the search flights and passes every check there.
+
+`--aim scenario3` searches the other way along the frontier: for the fewest flights lost in
+scenario 3 while scenario 1 holds its target,
+
+    score = lost in scenario 3 / the paper's lost there
+            + 10 · (violation + max(0, max(late RMS mean, p99 in scenario 1) − ceiling)),
+
+with `--ceiling` (default 0.5, the target) the tracking ratio scenario 1 may reach: the
+derivative-free counterpart of the tuner's runs that trade scenario 1's room for scenario 3's
+flights (docs/candidates.md).
 
 `--lost-budget FILE` prices the flights lost in scenarios 2 and 3 beyond those FILE's gains lose
 instead of the paper's, less `--lost-margin` flights: a search for a point that beats FILE (the
@@ -54,7 +65,7 @@ import numpy as np
 
 from dobjax import paper_gains, scenarios
 from dobjax.params import Gains
-from experiments.frontier import SCENARIOS, TILT_P95, judge
+from experiments.frontier import SCENARIOS, TILT_P95, TRACKING, judge
 from experiments.sensitivity import _factors, fly
 from tuning import optimize
 from tuning.cost import CostConfig
@@ -65,6 +76,7 @@ FIELDS = optimize.TUNED + ("a", "lead", "cross")  # the searched gains, in log s
 LOST_PRICE = 0.05  # violation per flight lost beyond the paper's (scenarios 2 and 3)
 PENALTY = 10.0  # score per unit of violation: any infeasible point scores worse than the paper
 WORST = 1e3  # the score of a point whose figures are not finite
+AIMS = ("scenario1", "scenario3")  # what the score minimises (`score`)
 LIGHT = (0.75, 0.85)  # the light airframes' mass, x the model's (results/sweep_wide/light)
 
 
@@ -103,11 +115,21 @@ def violation(r: dict, limits: CostConfig = CostConfig(), allowed: dict | None =
     return v + (1.0 if "scenario1" not in r["scenarios"] else 0.0)
 
 
-def score(r: dict, allowed: dict | None = None) -> float:
-    s1 = r["scenarios"].get("scenario1")
+def score(r: dict, allowed: dict | None = None, aim: str = "scenario1",
+          ceiling: float = TRACKING) -> float:
+    """A `judge` result's score (the module's docstring): scenario 1's tracking ratio, or with
+    `aim` "scenario3" scenario 3's lost flights over the paper's with that ratio above `ceiling`
+    priced as a violation; plus PENALTY × the violation. WORST where a figure is missing."""
+    s = r["scenarios"]
+    s1, s3 = s.get("scenario1"), s.get("scenario3")
     track = max(s1["rms_mean"], s1["rms_p99"]) if s1 else math.nan
-    v = track + PENALTY * violation(r, allowed=allowed)
-    return float(v) if math.isfinite(v) else WORST
+    v = violation(r, allowed=allowed)
+    if aim == "scenario3":
+        lost = s3["lost"] / max(s3["paper_lost"], 1) if s3 else math.nan
+        value = lost + PENALTY * (v + max(track - ceiling, 0.0))  # max keeps a NaN
+    else:
+        value = track + PENALTY * v
+    return float(value) if math.isfinite(value) else WORST
 
 
 def allowance(ref: dict, margin: int) -> dict:
@@ -191,6 +213,11 @@ def main(argv=None) -> int:
                     help="flights fewer than the budget's that each of them may lose")
     ap.add_argument("--light", type=_factors, default=[], metavar="N2,N3",
                     help="flights of scenarios 2 and 3 on light airframes (none: none flown)")
+    ap.add_argument("--aim", choices=AIMS, default="scenario1",
+                    help="what the score minimises: scenario 1's tracking ratio, or scenario 3's "
+                         "lost flights with scenario 1 held under --ceiling")
+    ap.add_argument("--ceiling", type=float, default=TRACKING,
+                    help="with --aim scenario3: scenario 1's largest tracking ratio, x the paper's")
     ap.add_argument("--out", default="results/target_search", help="folder")
     ap.add_argument("--resume", action="store_true", help="go on from OUT/state.pkl")
     args = ap.parse_args(argv)
@@ -199,10 +226,10 @@ def main(argv=None) -> int:
             or len(light) not in (0, 2) or min(light, default=1) < 1
             or any(n != f for n, f in zip(light, args.light))
             or not args.sigma0 > 0 or args.popsize < 2 or args.generations < 0
-            or args.search_seed == 0 or args.lost_margin < 0):
+            or args.search_seed == 0 or args.lost_margin < 0 or not args.ceiling > 0):
         raise ValueError("--seeds takes three positive integers, --light two, --sigma0 > 0, "
                          "--popsize >= 2, --generations >= 0, --search-seed not 0 (the sweeps' "
-                         "seed), --lost-margin >= 0")
+                         "seed), --lost-margin >= 0, --ceiling > 0")
     import cma
 
     out = Path(args.out)
@@ -212,7 +239,7 @@ def main(argv=None) -> int:
     state = out / "state.pkl"
     run = dict(gains=args.gains, seeds=seeds, horizon=args.horizon, sigma0=args.sigma0,
                popsize=args.popsize, search_seed=args.search_seed, lost_budget=args.lost_budget,
-               lost_margin=args.lost_margin, light=light)
+               lost_margin=args.lost_margin, light=light, aim=args.aim, ceiling=args.ceiling)
     if args.resume:
         with open(state, "rb") as fh:
             es, best, done, was = pickle.load(fh)
@@ -228,7 +255,8 @@ def main(argv=None) -> int:
         t0 = time.time()
         X = [to_x(base)] if gen == 0 else es.ask()
         results = flights.judge({str(i): to_gains(x, base) for i, x in enumerate(X)})
-        f = [score(results[str(i)], flights.allowed) for i in range(len(X))]
+        f = [score(results[str(i)], flights.allowed, args.aim, args.ceiling)
+             for i in range(len(X))]
         if gen:
             es.tell(X, f)
         i = int(np.argmin(f))
@@ -240,6 +268,7 @@ def main(argv=None) -> int:
                 command="python -m experiments.target_search " + " ".join(
                     sys.argv[1:] if argv is None else argv),
                 start=args.gains, lost_budget=args.lost_budget, lost_margin=args.lost_margin,
+                aim=args.aim, ceiling=args.ceiling,
                 search_seed=args.search_seed, seeds=seeds,
                 horizon=args.horizon, allowed=flights.allowed, score=f[i], generation=gen,
                 search=summary(results[str(i)])))

@@ -684,6 +684,26 @@ def test_target_search_scores_the_tracking_ratio_plus_each_shortfall_by_hand():
     assert target_search.score(frontier.judge("bad", m, cfgs)) == target_search.WORST
 
 
+def test_target_search_aimed_at_scenario3_scores_its_lost_fraction_under_the_ceiling():
+    """Scenario 3 loses 30 flights where the paper's gains lose 120, scenario 1 flies at 0.40 /
+    0.45× and every check passes: aimed at scenario 3 the score is 30 / 120 = 0.25 under the
+    ceiling 0.5, and 0.25 + 10 × (0.45 − 0.40) = 0.75 under 0.40; aimed at scenario 1 it is 0.45.
+    A set with no scenario-3 figures (every flight lost) scores WORST when aimed there."""
+    from experiments import target_search
+
+    f1 = dict(lost=0, paper_lost=0, rms_mean=0.40, rms_p99=0.45, chatter=[1.0] * 3,
+              sat=(None, None), tilt_p95=1.0)
+    f3 = dict(lost=30, paper_lost=120, rms_mean=0.8, rms_p99=0.8, chatter=[1.0] * 3,
+              sat=(0.02, 0.02), tilt_p95=1.0)
+    r = dict(scenarios={"scenario1": f1, "scenario3": f3}, gate=[], targets=[])
+    assert target_search.violation(r) == 0.0
+    assert math.isclose(target_search.score(r, aim="scenario3"), 0.25)
+    assert math.isclose(target_search.score(r, aim="scenario3", ceiling=0.40), 0.75)
+    assert math.isclose(target_search.score(r), 0.45)
+    r["scenarios"].pop("scenario3")
+    assert target_search.score(r, aim="scenario3") == target_search.WORST
+
+
 def test_target_search_prices_the_light_flights_lost_beyond_their_budget_alone():
     """A result that passes every check and loses 5 light scenario-3 flights where the paper's
     gains lose 2: 3 × 0.05 beyond the paper's, 0.05 beyond a budget of 4, nothing beyond 6."""
