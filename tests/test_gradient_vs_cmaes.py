@@ -218,6 +218,9 @@ def test_smallest_configuration_runs_end_to_end(tmp_path):
             assert run["flight_s"] <= 200.0  # (a line search, or a new LM Jacobian after a
             # refused step that reused the old one, costs more than the step before it)
         assert run["checkpoints"][0]["loss"] == paper  # every run starts at the paper's gains
-        assert run["checkpoints"][-1]["train_loss"] <= run["trace"][0]["loss"]
+        assert run["checkpoints"][-1]["train_loss"] == run["trace"][-1]["best_loss"]
+        if name != "Adam, fresh flights per step":  # on fixed flights the best never worsens;
+            # resampled, it is judged again on each step's flights, not on the first step's
+            assert run["checkpoints"][-1]["train_loss"] <= run["trace"][0]["loss"]
     assert part["rho"]["vg"] > 1 and part["rho"]["jac"] > 1
     assert "Levenberg-Marquardt" in (out / "table.md").read_text()
