@@ -6,8 +6,7 @@
 #   bash results/tuning/sweeps.sh GAINS OUT LABEL
 set -euo pipefail
 G=$1 R=$2 label=$3
-sweep() {  # skipped where its OUT (the last flag) has flights.csv: a stopped run goes on
-  [ -e "${@: -1}/flights.csv" ] && return
+sweep() {
   python -m tuning.sweep --gains paper --compare "$G" --horizon 50 --no-figures --quiet "$@"
 }
 sweep --scenario scenario1 --seeds 4096 --out $R/sweep_scenario1
